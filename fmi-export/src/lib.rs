@@ -1,0 +1,70 @@
+//! # fmi-export: one FMI 2.0 Co-Simulation layer for every model of this workspace
+//!
+//! A model is a plain Rust type that knows nothing of FMI: it implements [`FmuModel`]
+//! (a variable table, `initialize`, `do_step`). This crate wraps any such model in the
+//! FMI 2.0 CS C API, in the manner of Modelica's Reference-FMUs: one generic layer, one
+//! allowed-state mask per function, one check, no FMI boilerplate written twice.
+//!
+//! A cdylib crate exports the whole C surface with one line: `fmi_export::export_fmi2!(MyModel);`
+//!
+//! Value references: the n-th variable of a given FMI type (Real, Integer, Boolean) in the
+//! table has value reference n (0-based), so the table is the single source of truth for
+//! the C layer and for the generated `modelDescription.xml`.
+
+pub mod variables;
+
+pub use variables::{Accessor, Causality, DefaultExperiment, Initial, Variability, Variable};
+
+/// Why a model refused an initialisation or a step; the FMI layer logs the message and
+/// returns `fmi2Error` (or `fmi2Discard` for [`ModelError::Discard`]).
+#[derive(Debug, thiserror::Error)]
+pub enum ModelError {
+    /// A parameter or start value is unusable (e.g. a negative mass): initialisation fails.
+    #[error("invalid parameter: {0}")]
+    InvalidParameter(String),
+    /// The step could not be completed (e.g. the state turned non-finite); the instance
+    /// keeps its last good state. Maps to `fmi2Discard`? No: to `fmi2Error`, see the layer.
+    #[error("step failed: {0}")]
+    StepFailed(String),
+    /// The step was refused but the instance is still usable at the current time
+    /// (maps to `fmi2Discard`).
+    #[error("step discarded: {0}")]
+    Discard(String),
+}
+
+/// A model that can be exported as an FMI 2.0 Co-Simulation FMU.
+///
+/// The model owns all its values; the FMI layer reaches them only through the accessors
+/// of [`FmuModel::variables`]. Start values written to `modelDescription.xml` are read
+/// from [`FmuModel::new`] through the same accessors, so they cannot drift.
+pub trait FmuModel: Clone + Send + serde::Serialize + serde::de::DeserializeOwned + 'static {
+    /// `modelIdentifier`: the shared library is `binaries/<platform>/<MODEL_IDENTIFIER>.so`.
+    const MODEL_IDENTIFIER: &'static str;
+    /// `modelName` in the model description.
+    const MODEL_NAME: &'static str;
+    /// One-line description for the model description.
+    const DESCRIPTION: &'static str;
+
+    /// The variable table, built once (e.g. in a `OnceLock`) and kept for the process.
+    fn variables() -> &'static [Variable<Self>];
+
+    /// The default experiment written to the model description, if any.
+    fn default_experiment() -> Option<DefaultExperiment> {
+        None
+    }
+
+    /// A fresh instance holding every start value (used by instantiate and reset).
+    fn new() -> Self;
+
+    /// `fmi2ExitInitializationMode`: validate parameters, build the initial state from the
+    /// start values, compute the outputs at the start time.
+    fn initialize(&mut self, start_time: f64) -> Result<(), ModelError>;
+
+    /// Recompute outputs from the present state, parameters and inputs (called by the layer
+    /// before a get after any set, so outputs with direct feedthrough are current).
+    fn update_outputs(&mut self);
+
+    /// Advance from `current_time` by `step_size` (> 0, any size: the model sub-steps),
+    /// leaving the outputs at the end of the step.
+    fn do_step(&mut self, current_time: f64, step_size: f64) -> Result<(), ModelError>;
+}
