@@ -10,10 +10,31 @@
 //! Value references: the n-th variable of a given FMI type (Real, Integer, Boolean) in the
 //! table has value reference n (0-based), so the table is the single source of truth for
 //! the C layer and for the generated `modelDescription.xml`.
+//!
+//! Modules: [`types`] (the C types, by hand), [`fmi2`] (one generic body per C function),
+//! [`instance`] (the state machine and get/set tables), [`fmu_state`] (snapshots and their
+//! serialization), [`mod@model_description`] (XML, GUID, table checks), [`registry`] (the one
+//! piece of global state: live instance addresses, consulted only by instantiate/free).
+//!
+//! Threads: instances share nothing but the model's `'static` variable table, so different
+//! instances may run on different threads at once; one instance must not be called from two
+//! threads at the same time (FMI 2.0 rule).
+//!
+//! Panics: every body runs inside `catch_unwind`, so the FMU crates must be built with
+//! `panic = "unwind"` (the workspace's release profile is).
 
+mod export;
+pub mod fmi2;
+pub mod fmu_state;
+pub mod instance;
+pub mod model_description;
+pub mod registry;
+pub mod types;
 pub mod variables;
 
-pub use variables::{Accessor, Causality, DefaultExperiment, Initial, Variability, Variable};
+pub use instance::{Instance, SlaveState};
+pub use model_description::{guid, model_description, try_model_description, validate_table, TableError};
+pub use variables::{Accessor, Causality, DefaultExperiment, FmiType, Initial, Variability, Variable};
 
 /// Why a model refused an initialisation or a step; the FMI layer logs the message and
 /// returns `fmi2Error` (or `fmi2Discard` for [`ModelError::Discard`]).
@@ -22,12 +43,13 @@ pub enum ModelError {
     /// A parameter or start value is unusable (e.g. a negative mass): initialisation fails.
     #[error("invalid parameter: {0}")]
     InvalidParameter(String),
-    /// The step could not be completed (e.g. the state turned non-finite); the instance
-    /// keeps its last good state. Maps to `fmi2Discard`? No: to `fmi2Error`, see the layer.
+    /// The step could not be completed (e.g. the state turned non-finite). Maps to
+    /// `fmi2Error`: the instance goes to state Error, from which only `fmi2SetFMUstate`,
+    /// `fmi2Reset`, reading values or `fmi2FreeInstance` lead on.
     #[error("step failed: {0}")]
     StepFailed(String),
-    /// The step was refused but the instance is still usable at the current time
-    /// (maps to `fmi2Discard`).
+    /// The step was refused but the model kept its state at the start of the step (maps to
+    /// `fmi2Discard`, state StepFailed; `fmi2LastSuccessfulTime` is the step's start).
     #[error("step discarded: {0}")]
     Discard(String),
 }
@@ -62,6 +84,8 @@ pub trait FmuModel: Clone + Send + serde::Serialize + serde::de::DeserializeOwne
 
     /// Recompute outputs from the present state, parameters and inputs (called by the layer
     /// before a get after any set, so outputs with direct feedthrough are current).
+    /// Note: a get in Initialization Mode may call this *before* `initialize`, so it must
+    /// work on the start values of `new()` (and must not panic on them).
     fn update_outputs(&mut self);
 
     /// Advance from `current_time` by `step_size` (> 0, any size: the model sub-steps),

@@ -149,3 +149,93 @@ impl<M> Variable<M> {
         self
     }
 }
+
+/// The FMI 2.0 base type of a variable (`<Real>`, `<Integer>`, `<Boolean>`); value references
+/// are counted separately per base type.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum FmiType {
+    Real,
+    Integer,
+    Boolean,
+}
+
+impl FmiType {
+    /// The element name in `modelDescription.xml`.
+    pub fn xml_name(self) -> &'static str {
+        match self {
+            FmiType::Real => "Real",
+            FmiType::Integer => "Integer",
+            FmiType::Boolean => "Boolean",
+        }
+    }
+}
+
+impl Causality {
+    /// The attribute value in `modelDescription.xml`.
+    pub fn xml_name(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Local => "local",
+            Causality::Independent => "independent",
+        }
+    }
+}
+
+impl Variability {
+    /// The attribute value in `modelDescription.xml`.
+    pub fn xml_name(self) -> &'static str {
+        match self {
+            Variability::Constant => "constant",
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        }
+    }
+}
+
+impl Initial {
+    /// The attribute value in `modelDescription.xml`.
+    pub fn xml_name(self) -> &'static str {
+        match self {
+            Initial::Exact => "exact",
+            Initial::Approx => "approx",
+            Initial::Calculated => "calculated",
+        }
+    }
+}
+
+impl<M> Variable<M> {
+    /// The FMI base type, from the accessor.
+    pub fn fmi_type(&self) -> FmiType {
+        match self.accessor {
+            Accessor::Real(_) => FmiType::Real,
+            Accessor::Integer(_) => FmiType::Integer,
+            Accessor::Boolean(_) => FmiType::Boolean,
+        }
+    }
+
+    /// The `initial` in force: the explicit one, else the FMI 2.0 default for this
+    /// causality/variability pair (FMI 2.0 section 2.2.7, table of `initial` defaults).
+    /// `None` where the standard forbids `initial` (inputs, the independent variable).
+    pub fn effective_initial(&self) -> Option<Initial> {
+        match self.causality {
+            Causality::Input | Causality::Independent => None,
+            _ => Some(self.initial.unwrap_or(match (self.causality, self.variability) {
+                (Causality::Parameter, _) => Initial::Exact,
+                (_, Variability::Constant) => Initial::Exact,
+                _ => Initial::Calculated,
+            })),
+        }
+    }
+
+    /// Whether the model description carries a `start` value for this variable (FMI 2.0:
+    /// required for inputs and for `initial` exact or approx, forbidden for calculated).
+    pub fn has_start(&self) -> bool {
+        self.causality == Causality::Input
+            || matches!(self.effective_initial(), Some(Initial::Exact | Initial::Approx))
+    }
+}

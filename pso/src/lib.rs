@@ -1,1 +1,81 @@
-//! placeholder
+//! Particle swarm optimisation for tuning the exoskeleton controller.
+//!
+//! Two update rules ([`Variant`]):
+//! * [`Variant::Seed`] — the report's Eq. 8-9 exactly as written (no inertia
+//!   weight, global best), with a documented optional velocity clamp and bound
+//!   handling; unclamped it diverges.
+//! * [`Variant::Spso2011`] — Clerc's Standard PSO 2011 (default).
+//!
+//! Guarantees:
+//! * **Deterministic across thread counts.** Iterations are synchronous; each
+//!   particle draws from its own ChaCha8 stream (key from the run seed, stream =
+//!   particle index), the topology from [`TOPOLOGY_STREAM`]; bests are updated
+//!   serially in particle order, ties to the lowest index. Same seed → the same
+//!   bits with 1 or 16 threads, provided [`Objective::evaluate`] is a pure
+//!   function of its input.
+//! * **Resumable.** With a [`RunDir`], a complete checkpoint is replaced
+//!   atomically after every iteration; [`Pso::resume`] continues bit-identically
+//!   after a stop flag, Ctrl-C or `kill -9`.
+//! * **Fitness convention.** [`Objective::goal`] says whether larger (default,
+//!   the report's Eq. 10) or smaller (test functions) is better; non-finite
+//!   fitness ranks worst and never aborts a run.
+//!
+//! Layers: [`Objective`] (what to optimise, with per-thread workers) →
+//! [`Swarm`] (pure ask/tell state machine) → [`Pso`] (parallel evaluation,
+//! run directory, stop flag, progress).
+//!
+//! # Example: an objective with a per-thread, `!Send` worker
+//!
+//! ```
+//! use std::rc::Rc;
+//! use pso::{Evaluation, Goal, Objective, Pso, PsoConfig, RunStatus};
+//!
+//! /// Stand-in for a co-simulation: the worker would hold FMU instances.
+//! struct Walk;
+//! struct Simulator { _fmu: Rc<()> } // Rc: not Send, like an FMU handle
+//!
+//! #[derive(Debug, thiserror::Error)]
+//! #[error("could not instantiate the FMUs")]
+//! struct InstantiateError;
+//!
+//! impl Objective for Walk {
+//!     type Worker = Simulator;
+//!     type Error = InstantiateError;
+//!     fn bounds(&self) -> Vec<(f64, f64)> { vec![(0.0, 400.0), (0.0, 40.0)] } // N·m/rad, N·m·s/rad
+//!     fn goal(&self) -> Goal { Goal::Maximize }
+//!     fn metric_names(&self) -> Vec<String> { vec!["time".into(), "distance".into()] }
+//!     fn new_worker(&self) -> Result<Simulator, InstantiateError> { Ok(Simulator { _fmu: Rc::new(()) }) }
+//!     fn evaluate(&self, _sim: &mut Simulator, x: &[f64]) -> Evaluation {
+//!         let (time, distance) = (10.0, x[0] / 40.0 - (x[1] - 20.0).abs() / 10.0);
+//!         Evaluation::new(time * distance, vec![time, distance])
+//!     }
+//! }
+//!
+//! let outcome = Pso::new(&Walk, PsoConfig::new(20, 50, 7))?.threads(2).run()?;
+//! assert_eq!(outcome.status, RunStatus::Completed);
+//! let best = outcome.best().unwrap();
+//! assert!(best.position[0] > 390.0 && (best.position[1] - 20.0).abs() < 1.0);
+//! # Ok::<(), pso::PsoError>(())
+//! ```
+
+mod config;
+mod error;
+mod evaluator;
+pub mod json_f64;
+mod objective;
+mod rng;
+mod run_dir;
+mod runner;
+mod swarm;
+pub mod testfns;
+
+pub use config::{BoundHandling, PsoConfig, SeedParams, Spso2011Params, Variant};
+pub use error::{PsoError, Result};
+pub use objective::{Evaluation, Goal, Objective, ProblemSignature};
+pub use rng::{RngState, TOPOLOGY_STREAM};
+pub use run_dir::{
+    format_float, BestRecord, Checkpoint, NamedValues, RunConfig, RunDir, FORMAT_VERSION,
+    HISTORY_FIXED_COLUMNS,
+};
+pub use runner::{Progress, Pso, RunOutcome, RunStatus, RunTiming};
+pub use swarm::{GlobalBest, IterationRecord, ParticleState, Swarm, SwarmState, Told};

@@ -1,0 +1,683 @@
+//! One FMU instance: the model, the FMI 2.0 Co-Simulation state machine around it, the
+//! importer's callbacks, and the per-type lookup tables that make get/set O(1).
+
+use std::ffi::{CStr, CString};
+
+use serde::{Deserialize, Serialize};
+
+use crate::model_description::LOG_CATEGORIES;
+use crate::types::*;
+use crate::variables::{Accessor, Causality, Initial, Variability, Variable};
+use crate::{FmuModel, ModelError};
+
+/// The states of the FMI 2.0 Co-Simulation state machine (FMI 2.0 section 4.2.4) that this
+/// synchronous slave can reach, as bits so that each function's allowed states are one mask.
+/// `stepInProgress` and `stepCanceled` are never reached: `fmi2DoStep` never returns
+/// `fmi2Pending`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[repr(u32)]
+pub enum SlaveState {
+    Instantiated = 1 << 0,
+    InitializationMode = 1 << 1,
+    StepComplete = 1 << 2,
+    StepFailed = 1 << 3,
+    Terminated = 1 << 4,
+    Error = 1 << 5,
+    Fatal = 1 << 6,
+}
+
+impl SlaveState {
+    const ALL: [SlaveState; 7] = [
+        SlaveState::Instantiated,
+        SlaveState::InitializationMode,
+        SlaveState::StepComplete,
+        SlaveState::StepFailed,
+        SlaveState::Terminated,
+        SlaveState::Error,
+        SlaveState::Fatal,
+    ];
+
+    /// The state's bit.
+    pub const fn bit(self) -> u32 {
+        self as u32
+    }
+
+    /// The names of the states in `mask`, for error messages.
+    pub fn names(mask: u32) -> String {
+        let names: Vec<String> =
+            Self::ALL.iter().filter(|s| mask & s.bit() != 0).map(|s| format!("{s:?}")).collect();
+        if names.is_empty() {
+            "no state".to_string()
+        } else {
+            names.join(", ")
+        }
+    }
+}
+
+/// Allowed-state masks, one per function (FMI 2.0 section 4.2.4, table of the CS state
+/// machine). Functions missing here are allowed in every state.
+pub mod mask {
+    use super::SlaveState::*;
+
+    const fn bits(states: &[super::SlaveState]) -> u32 {
+        let mut mask = 0;
+        let mut i = 0;
+        while i < states.len() {
+            mask |= states[i].bit();
+            i += 1;
+        }
+        mask
+    }
+
+    /// Every state but Fatal (after a fatal error only fmi2FreeInstance is sensible).
+    pub const NOT_FATAL: u32 = bits(&[Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error]);
+    pub const SET_DEBUG_LOGGING: u32 = NOT_FATAL;
+    pub const SETUP_EXPERIMENT: u32 = bits(&[Instantiated]);
+    pub const ENTER_INITIALIZATION_MODE: u32 = bits(&[Instantiated]);
+    pub const EXIT_INITIALIZATION_MODE: u32 = bits(&[InitializationMode]);
+    pub const TERMINATE: u32 = bits(&[StepComplete, StepFailed]);
+    pub const RESET: u32 = NOT_FATAL;
+    pub const GET: u32 = bits(&[InitializationMode, StepComplete, StepFailed, Terminated, Error]);
+    /// The function-level mask of fmi2Set*; each variable narrows it further
+    /// (see [`super::settable_states`]).
+    pub const SET: u32 = bits(&[Instantiated, InitializationMode, StepComplete]);
+    pub const FMU_STATE: u32 = NOT_FATAL;
+    pub const DIRECTIONAL_DERIVATIVE: u32 = bits(&[InitializationMode, StepComplete, StepFailed, Terminated, Error]);
+    pub const SET_REAL_INPUT_DERIVATIVES: u32 = bits(&[Instantiated, InitializationMode, StepComplete]);
+    pub const GET_REAL_OUTPUT_DERIVATIVES: u32 = bits(&[StepComplete, StepFailed, Terminated, Error]);
+    pub const DO_STEP: u32 = bits(&[StepComplete]);
+    /// Only `stepInProgress`, which this synchronous slave never enters.
+    pub const CANCEL_STEP: u32 = 0;
+    pub const GET_STATUS: u32 = bits(&[StepComplete, StepFailed, Terminated]);
+}
+
+/// The states in which `fmi2Set*` may write `variable` (FMI 2.0 section 4.2.4, the set
+/// footnotes): inputs and tunable parameters up to and including StepComplete; fixed
+/// parameters and other `initial="exact"` variables only before the end of initialisation;
+/// `initial="approx"` locals only in Instantiated; outputs, calculated parameters, the
+/// independent variable and constants never.
+pub fn settable_states<M>(variable: &Variable<M>) -> u32 {
+    use SlaveState::*;
+    let before_run = Instantiated.bit() | InitializationMode.bit();
+    match (variable.causality, variable.variability) {
+        (_, Variability::Constant) => 0,
+        (Causality::Input, _) => before_run | StepComplete.bit(),
+        (Causality::Parameter, Variability::Tunable) => before_run | StepComplete.bit(),
+        (Causality::Parameter, _) => before_run,
+        (Causality::Local, _) => match variable.effective_initial() {
+            Some(Initial::Exact) => before_run,
+            Some(Initial::Approx) => Instantiated.bit(),
+            _ => 0,
+        },
+        (Causality::Output | Causality::CalculatedParameter | Causality::Independent, _) => 0,
+    }
+}
+
+/// Debug categories switched by `fmi2SetDebugLogging` (status messages are always reported).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Category {
+    Events,
+    Calls,
+    Warning,
+    Discard,
+    Error,
+    Fatal,
+}
+
+impl Category {
+    fn c_name(self) -> &'static CStr {
+        match self {
+            Category::Events => c"logEvents",
+            Category::Calls => c"logCalls",
+            Category::Warning => c"logStatusWarning",
+            Category::Discard => c"logStatusDiscard",
+            Category::Error => c"logStatusError",
+            Category::Fatal => c"logStatusFatal",
+        }
+    }
+
+    fn bit(self) -> u8 {
+        1 << (self as u8)
+    }
+
+    fn for_status(status: fmi2Status) -> Category {
+        match status {
+            fmi2Status::fmi2OK | fmi2Status::fmi2Pending => Category::Events,
+            fmi2Status::fmi2Warning => Category::Warning,
+            fmi2Status::fmi2Discard => Category::Discard,
+            fmi2Status::fmi2Error => Category::Error,
+            fmi2Status::fmi2Fatal => Category::Fatal,
+        }
+    }
+}
+
+/// Bits of the debug categories `logAll` switches.
+const DEBUG_CATEGORIES: u8 = (1 << Category::Events as u8) | (1 << Category::Calls as u8);
+
+/// The outcome of the last `fmi2DoStep`, reported by `fmi2GetStatus(fmi2DoStepStatus)`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum StepOutcome {
+    Ok,
+    Discard,
+    Error,
+}
+
+/// The layer's own part of an FMU state (what a snapshot holds besides the model).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct LayerState {
+    pub state: SlaveState,
+    /// Current communication point, s.
+    pub time: f64,
+    /// From `fmi2SetupExperiment`, s.
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    pub tolerance: Option<f64>,
+    /// End of the last completed step (`fmi2LastSuccessfulTime`), s.
+    pub last_successful_time: f64,
+    pub last_step: StepOutcome,
+    /// Set by every fmi2Set*: the next fmi2Get* first calls `M::update_outputs`.
+    pub outputs_stale: bool,
+}
+
+impl LayerState {
+    fn fresh() -> Self {
+        LayerState {
+            state: SlaveState::Instantiated,
+            time: 0.0,
+            start_time: 0.0,
+            stop_time: None,
+            tolerance: None,
+            last_successful_time: 0.0,
+            last_step: StepOutcome::Ok,
+            outputs_stale: true,
+        }
+    }
+}
+
+/// One Real variable as the hot path sees it: the accessor and the checks, no lookup.
+pub(crate) struct RealSlot<M: 'static> {
+    pub field: &'static (dyn Fn(&mut M) -> &mut f64 + Send + Sync),
+    pub min: f64,
+    pub max: f64,
+    pub settable: u32,
+    pub variable: &'static Variable<M>,
+}
+
+pub(crate) struct IntegerSlot<M: 'static> {
+    pub field: &'static (dyn Fn(&mut M) -> &mut i32 + Send + Sync),
+    pub min: f64,
+    pub max: f64,
+    pub settable: u32,
+    pub variable: &'static Variable<M>,
+}
+
+pub(crate) struct BooleanSlot<M: 'static> {
+    pub field: &'static (dyn Fn(&mut M) -> &mut bool + Send + Sync),
+    pub settable: u32,
+    pub variable: &'static Variable<M>,
+}
+
+/// Per-type lookup vectors: `reals[vr]` is the Real variable with value reference `vr`.
+/// Built once per instance at `fmi2Instantiate` (a few hundred bytes; there is no generic
+/// static per model type in Rust, and this keeps the hot path free of any lock).
+pub(crate) struct Layout<M: 'static> {
+    pub reals: Vec<RealSlot<M>>,
+    pub integers: Vec<IntegerSlot<M>>,
+    pub booleans: Vec<BooleanSlot<M>>,
+}
+
+impl<M: FmuModel> Layout<M> {
+    pub fn build() -> Self {
+        let mut layout = Layout { reals: Vec::new(), integers: Vec::new(), booleans: Vec::new() };
+        for variable in M::variables() {
+            let settable = settable_states(variable);
+            let min = variable.min.unwrap_or(f64::NEG_INFINITY);
+            let max = variable.max.unwrap_or(f64::INFINITY);
+            match &variable.accessor {
+                Accessor::Real(field) => layout.reals.push(RealSlot { field: &**field, min, max, settable, variable }),
+                Accessor::Integer(field) => {
+                    layout.integers.push(IntegerSlot { field: &**field, min, max, settable, variable })
+                }
+                Accessor::Boolean(field) => layout.booleans.push(BooleanSlot { field: &**field, settable, variable }),
+            }
+        }
+        layout
+    }
+}
+
+/// What `fmi2Instantiate` hands out as `fmi2Component` (boxed; the address is stable).
+pub struct Instance<M: FmuModel> {
+    pub(crate) model: M,
+    pub(crate) layer: LayerState,
+    pub(crate) layout: Layout<M>,
+    /// Computed once at instantiation; written into serialized FMU states.
+    pub(crate) guid: String,
+    instance_name: CString,
+    logger: Option<fmi2CallbackLogger>,
+    environment: fmi2ComponentEnvironment,
+    /// Bits of [`Category`] enabled for debug messages (0: debug logging off).
+    debug_categories: u8,
+}
+
+/// Turn arbitrary text into a C string (interior NULs, which C cannot carry, become '?').
+pub(crate) fn c_text(text: &str) -> CString {
+    CString::new(text.replace('\0', "?")).unwrap_or_default()
+}
+
+impl<M: FmuModel> Instance<M> {
+    pub(crate) fn new(
+        instance_name: &str,
+        guid: String,
+        callbacks: &fmi2CallbackFunctions,
+        logging_on: bool,
+    ) -> Self {
+        Instance {
+            model: M::new(),
+            layer: LayerState::fresh(),
+            layout: Layout::build(),
+            guid,
+            instance_name: c_text(instance_name),
+            logger: callbacks.logger,
+            environment: callbacks.componentEnvironment,
+            debug_categories: if logging_on { DEBUG_CATEGORIES } else { 0 },
+        }
+    }
+
+    pub fn model(&self) -> &M {
+        &self.model
+    }
+
+    pub fn state(&self) -> SlaveState {
+        self.layer.state
+    }
+
+    pub fn time(&self) -> f64 {
+        self.layer.time
+    }
+
+    /// Whether debug messages of `category` are wanted (one branch on the hot path).
+    #[inline]
+    pub(crate) fn debug(&self, category: Category) -> bool {
+        self.debug_categories & category.bit() != 0
+    }
+
+    /// Pass one message to the importer's logger, always as `("%s", message)` with a
+    /// non-null category. Debug messages (status OK) only go out when their category is on.
+    pub(crate) fn log(&self, status: fmi2Status, category: Category, message: &str) {
+        let Some(logger) = self.logger else { return };
+        if status == fmi2Status::fmi2OK && !self.debug(category) {
+            return;
+        }
+        let message = c_text(message);
+        // SAFETY: every pointer is a valid NUL-terminated string for the duration of the
+        // call; the format "%s" consumes exactly the one variadic argument passed.
+        unsafe {
+            logger(
+                self.environment,
+                self.instance_name.as_ptr(),
+                status,
+                category.c_name().as_ptr(),
+                c"%s".as_ptr(),
+                message.as_ptr(),
+            );
+        }
+    }
+
+    /// Report a failure with the status' own category and return the status.
+    #[cold]
+    pub(crate) fn fail(&self, status: fmi2Status, function: &str, message: &str) -> fmi2Status {
+        self.log(status, Category::for_status(status), &format!("{function}: {message}"));
+        status
+    }
+
+    /// The state machine after a call: fmi2Error leaves the instance in Error, fmi2Fatal in
+    /// Fatal (FMI 2.0 section 2.1.3).
+    #[inline]
+    pub(crate) fn settle(&mut self, status: fmi2Status) -> fmi2Status {
+        match status {
+            fmi2Status::fmi2Error if self.layer.state != SlaveState::Fatal => self.layer.state = SlaveState::Error,
+            fmi2Status::fmi2Fatal => self.layer.state = SlaveState::Fatal,
+            _ => {}
+        }
+        status
+    }
+
+    #[inline]
+    pub(crate) fn allows(&self, mask: u32) -> bool {
+        self.layer.state.bit() & mask != 0
+    }
+
+    #[cold]
+    pub(crate) fn wrong_state(&self, function: &str, mask: u32) -> fmi2Status {
+        self.fail(
+            fmi2Status::fmi2Error,
+            function,
+            &format!(
+                "not allowed in state {:?} (allowed in: {})",
+                self.layer.state,
+                SlaveState::names(mask)
+            ),
+        )
+    }
+
+    pub(crate) fn event(&self, message: impl FnOnce() -> String) {
+        if self.debug(Category::Events) {
+            self.log(fmi2Status::fmi2OK, Category::Events, &message());
+        }
+    }
+
+    // ---- life cycle --------------------------------------------------------------------
+
+    pub(crate) fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> fmi2Status {
+        let mut bits = 0u8;
+        for &name in categories {
+            bits |= match name {
+                "logAll" => DEBUG_CATEGORIES,
+                "logEvents" => Category::Events.bit(),
+                "logCalls" => Category::Calls.bit(),
+                // Status categories are accepted (they are declared) but always reported.
+                "logStatusWarning" | "logStatusDiscard" | "logStatusError" | "logStatusFatal" => 0,
+                unknown => {
+                    let known: Vec<&str> = LOG_CATEGORIES.iter().map(|(n, _)| *n).collect();
+                    return self.fail(
+                        fmi2Status::fmi2Error,
+                        "fmi2SetDebugLogging",
+                        &format!("unknown log category {unknown:?} (known: {})", known.join(", ")),
+                    );
+                }
+            };
+        }
+        if categories.is_empty() {
+            bits = DEBUG_CATEGORIES;
+        }
+        if logging_on {
+            self.debug_categories |= bits;
+        } else {
+            self.debug_categories &= !bits;
+        }
+        fmi2Status::fmi2OK
+    }
+
+    pub(crate) fn setup_experiment(&mut self, tolerance: Option<f64>, start_time: f64, stop_time: Option<f64>) -> fmi2Status {
+        const F: &str = "fmi2SetupExperiment";
+        if let Some(tolerance) = tolerance {
+            if !(tolerance.is_finite() && tolerance > 0.0) {
+                return self.fail(fmi2Status::fmi2Error, F, &format!("tolerance must be positive and finite, got {tolerance}"));
+            }
+        }
+        if !start_time.is_finite() {
+            return self.fail(fmi2Status::fmi2Error, F, &format!("startTime must be finite, got {start_time}"));
+        }
+        if let Some(stop) = stop_time {
+            if !(stop.is_finite() && stop >= start_time) {
+                return self.fail(
+                    fmi2Status::fmi2Error,
+                    F,
+                    &format!("stopTime must be finite and >= startTime {start_time}, got {stop}"),
+                );
+            }
+        }
+        self.layer.tolerance = tolerance;
+        self.layer.start_time = start_time;
+        self.layer.stop_time = stop_time;
+        self.layer.time = start_time;
+        self.layer.last_successful_time = start_time;
+        self.event(|| format!("{F}: startTime={start_time}, stopTime={stop_time:?}, tolerance={tolerance:?}"));
+        fmi2Status::fmi2OK
+    }
+
+    pub(crate) fn enter_initialization_mode(&mut self) -> fmi2Status {
+        self.layer.state = SlaveState::InitializationMode;
+        self.event(|| "fmi2EnterInitializationMode".to_string());
+        fmi2Status::fmi2OK
+    }
+
+    pub(crate) fn exit_initialization_mode(&mut self) -> fmi2Status {
+        const F: &str = "fmi2ExitInitializationMode";
+        match self.model.initialize(self.layer.start_time) {
+            Ok(()) => {
+                self.layer.state = SlaveState::StepComplete;
+                self.layer.outputs_stale = false;
+                self.layer.time = self.layer.start_time;
+                self.layer.last_successful_time = self.layer.start_time;
+                self.event(|| format!("{F}: initialised at t = {} s", self.layer.start_time));
+                fmi2Status::fmi2OK
+            }
+            // A refused initialisation is an error whatever the model called it: FMI 2.0
+            // has no "discarded initialisation".
+            Err(error) => self.fail(fmi2Status::fmi2Error, F, &error.to_string()),
+        }
+    }
+
+    pub(crate) fn terminate(&mut self) -> fmi2Status {
+        self.layer.state = SlaveState::Terminated;
+        self.event(|| format!("fmi2Terminate at t = {} s", self.layer.time));
+        fmi2Status::fmi2OK
+    }
+
+    /// Back to Instantiated with every start value of `M::new()`; callbacks and debug
+    /// settings are kept.
+    pub(crate) fn reset(&mut self) -> fmi2Status {
+        self.model = M::new();
+        self.layer = LayerState::fresh();
+        self.event(|| "fmi2Reset".to_string());
+        fmi2Status::fmi2OK
+    }
+
+    // ---- stepping ----------------------------------------------------------------------
+
+    /// Relative tolerance on `currentCommunicationPoint` against the instance's own time:
+    /// |t_master - t_slave| <= 1e-9 * max(1, |t_slave|). A master that accumulates `t += h`
+    /// differs from one that computes `t = n h` by a few ulps; anything larger is a real
+    /// mismatch (a skipped or repeated step) and is refused.
+    pub const COMMUNICATION_POINT_TOLERANCE: f64 = 1e-9;
+
+    #[inline]
+    pub(crate) fn do_step(&mut self, current_time: f64, step_size: f64) -> fmi2Status {
+        const F: &str = "fmi2DoStep";
+        if !(step_size > 0.0 && step_size.is_finite()) {
+            return self.fail(
+                fmi2Status::fmi2Error,
+                F,
+                &format!("communicationStepSize must be positive and finite, got {step_size}"),
+            );
+        }
+        let time = self.layer.time;
+        let mismatch = (current_time - time).abs();
+        if mismatch.is_nan() || mismatch > Self::COMMUNICATION_POINT_TOLERANCE * time.abs().max(1.0) {
+            return self.fail(
+                fmi2Status::fmi2Error,
+                F,
+                &format!("currentCommunicationPoint {current_time} s differs from the FMU's time {time} s"),
+            );
+        }
+        if let Some(stop) = self.layer.stop_time {
+            let end = current_time + step_size;
+            if end > stop + Self::COMMUNICATION_POINT_TOLERANCE * stop.abs().max(1.0) {
+                return self.fail(
+                    fmi2Status::fmi2Error,
+                    F,
+                    &format!("step to {end} s would pass the stopTime {stop} s set in fmi2SetupExperiment"),
+                );
+            }
+        }
+        if self.debug(Category::Calls) {
+            self.log(fmi2Status::fmi2OK, Category::Calls, &format!("{F}: t = {current_time} s, h = {step_size} s"));
+        }
+        // The master's clock is taken as the truth (within the tolerance), so the two
+        // clocks never drift apart by accumulation.
+        match self.model.do_step(current_time, step_size) {
+            Ok(()) => {
+                self.layer.time = current_time + step_size;
+                self.layer.last_successful_time = self.layer.time;
+                self.layer.last_step = StepOutcome::Ok;
+                self.layer.outputs_stale = false;
+                fmi2Status::fmi2OK
+            }
+            Err(ModelError::Discard(reason)) => {
+                // The model kept its last good state at `current_time`; the master may
+                // restore an FMU state, reset, read values or terminate.
+                self.layer.state = SlaveState::StepFailed;
+                self.layer.last_step = StepOutcome::Discard;
+                self.layer.last_successful_time = time;
+                self.layer.outputs_stale = true;
+                self.fail(fmi2Status::fmi2Discard, F, &format!("step from {current_time} s discarded: {reason}"))
+            }
+            Err(error) => {
+                self.layer.last_step = StepOutcome::Error;
+                self.layer.outputs_stale = true;
+                self.fail(fmi2Status::fmi2Error, F, &format!("step from {current_time} s failed: {error}"))
+            }
+        }
+    }
+
+    // ---- get / set -------------------------------------------------------------------------
+
+    #[inline]
+    fn refresh_outputs(&mut self) {
+        if self.layer.outputs_stale {
+            self.model.update_outputs();
+            self.layer.outputs_stale = false;
+        }
+    }
+
+    #[cold]
+    fn unknown_vr(&self, function: &str, type_name: &str, vr: fmi2ValueReference, count: usize) -> fmi2Status {
+        self.fail(
+            fmi2Status::fmi2Error,
+            function,
+            &format!("unknown {type_name} value reference {vr} (this FMU has {count} {type_name} variables, 0..{count})"),
+        )
+    }
+
+    #[cold]
+    fn not_settable<V>(&self, function: &str, variable: &Variable<V>, settable: u32) -> fmi2Status {
+        let when = if settable == 0 {
+            "it is never settable".to_string()
+        } else {
+            format!("it is settable only in: {}", SlaveState::names(settable))
+        };
+        self.fail(
+            fmi2Status::fmi2Error,
+            function,
+            &format!(
+                "cannot set {:?} (causality {}, variability {}) in state {:?}: {when}",
+                variable.name,
+                variable.causality.xml_name(),
+                variable.variability.xml_name(),
+                self.layer.state
+            ),
+        )
+    }
+
+    #[cold]
+    fn rejected_value(&self, function: &str, name: &str, value: f64, min: f64, max: f64) -> fmi2Status {
+        let why = if value.is_finite() {
+            format!("is outside [{min}, {max}]")
+        } else {
+            "is not finite".to_string()
+        };
+        self.fail(fmi2Status::fmi2Error, function, &format!("value {value} for {name:?} {why}; no value was taken"))
+    }
+
+    #[inline]
+    pub(crate) fn get_real(&mut self, vrs: &[fmi2ValueReference], values: &mut [fmi2Real]) -> fmi2Status {
+        self.refresh_outputs();
+        for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
+            match self.layout.reals.get(vr as usize) {
+                Some(slot) => *value = *(slot.field)(&mut self.model),
+                None => return self.unknown_vr("fmi2GetReal", "Real", vr, self.layout.reals.len()),
+            }
+        }
+        fmi2Status::fmi2OK
+    }
+
+    pub(crate) fn get_integer(&mut self, vrs: &[fmi2ValueReference], values: &mut [fmi2Integer]) -> fmi2Status {
+        self.refresh_outputs();
+        for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
+            match self.layout.integers.get(vr as usize) {
+                Some(slot) => *value = *(slot.field)(&mut self.model),
+                None => return self.unknown_vr("fmi2GetInteger", "Integer", vr, self.layout.integers.len()),
+            }
+        }
+        fmi2Status::fmi2OK
+    }
+
+    pub(crate) fn get_boolean(&mut self, vrs: &[fmi2ValueReference], values: &mut [fmi2Boolean]) -> fmi2Status {
+        self.refresh_outputs();
+        for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
+            match self.layout.booleans.get(vr as usize) {
+                Some(slot) => *value = if *(slot.field)(&mut self.model) { fmi2True } else { fmi2False },
+                None => return self.unknown_vr("fmi2GetBoolean", "Boolean", vr, self.layout.booleans.len()),
+            }
+        }
+        fmi2Status::fmi2OK
+    }
+
+    /// All values are checked before any is written, so a refused call changes nothing.
+    #[inline]
+    pub(crate) fn set_real(&mut self, vrs: &[fmi2ValueReference], values: &[fmi2Real]) -> fmi2Status {
+        const F: &str = "fmi2SetReal";
+        let state = self.layer.state.bit();
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let Some(slot) = self.layout.reals.get(vr as usize) else {
+                return self.unknown_vr(F, "Real", vr, self.layout.reals.len());
+            };
+            if slot.settable & state == 0 {
+                return self.not_settable(F, slot.variable, slot.settable);
+            }
+            if !(value >= slot.min && value <= slot.max && value.is_finite()) {
+                return self.rejected_value(F, &slot.variable.name, value, slot.min, slot.max);
+            }
+        }
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let field = self.layout.reals[vr as usize].field;
+            *field(&mut self.model) = value;
+        }
+        self.layer.outputs_stale = true;
+        fmi2Status::fmi2OK
+    }
+
+    pub(crate) fn set_integer(&mut self, vrs: &[fmi2ValueReference], values: &[fmi2Integer]) -> fmi2Status {
+        const F: &str = "fmi2SetInteger";
+        let state = self.layer.state.bit();
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let Some(slot) = self.layout.integers.get(vr as usize) else {
+                return self.unknown_vr(F, "Integer", vr, self.layout.integers.len());
+            };
+            if slot.settable & state == 0 {
+                return self.not_settable(F, slot.variable, slot.settable);
+            }
+            let as_real = f64::from(value);
+            if !(as_real >= slot.min && as_real <= slot.max) {
+                return self.rejected_value(F, &slot.variable.name, as_real, slot.min, slot.max);
+            }
+        }
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let field = self.layout.integers[vr as usize].field;
+            *field(&mut self.model) = value;
+        }
+        self.layer.outputs_stale = true;
+        fmi2Status::fmi2OK
+    }
+
+    pub(crate) fn set_boolean(&mut self, vrs: &[fmi2ValueReference], values: &[fmi2Boolean]) -> fmi2Status {
+        const F: &str = "fmi2SetBoolean";
+        let state = self.layer.state.bit();
+        for &vr in vrs {
+            let Some(slot) = self.layout.booleans.get(vr as usize) else {
+                return self.unknown_vr(F, "Boolean", vr, self.layout.booleans.len());
+            };
+            if slot.settable & state == 0 {
+                return self.not_settable(F, slot.variable, slot.settable);
+            }
+        }
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let field = self.layout.booleans[vr as usize].field;
+            // Any non-zero fmi2Boolean reads as true, as C would.
+            *field(&mut self.model) = value != fmi2False;
+        }
+        self.layer.outputs_stale = true;
+        fmi2Status::fmi2OK
+    }
+}

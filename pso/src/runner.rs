@@ -1,0 +1,431 @@
+//! The run driver: parallel evaluation, run directory, stop flag, progress.
+
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+
+use crate::config::PsoConfig;
+use crate::error::{PsoError, Result};
+use crate::evaluator::{BatchOutcome, Evaluator};
+use crate::objective::{Objective, ProblemSignature};
+use crate::run_dir::{
+    BestRecord, Checkpoint, CheckpointView, HistoryWriter, RunConfig, RunDir, FORMAT_VERSION,
+};
+use crate::swarm::{GlobalBest, IterationRecord, Swarm};
+
+/// Reported to the progress callback after every iteration.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Progress {
+    /// Completed iterations (1-based count).
+    pub iteration: usize,
+    /// Iterations of the whole run.
+    pub iterations: usize,
+    /// Completed evaluations.
+    pub evaluations: u64,
+    /// Best fitness so far.
+    pub best_fitness: f64,
+    /// Mean fitness of this iteration (finite values only).
+    pub mean_fitness: f64,
+    /// Evaluations per second of wall time in this iteration's batch.
+    pub evaluations_per_second: f64,
+    /// Whether the global best improved in this iteration.
+    pub improved: bool,
+}
+
+/// How a run ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RunStatus {
+    /// All configured iterations are done.
+    Completed,
+    /// The stop flag was raised; the state was checkpointed and can be resumed.
+    Interrupted,
+}
+
+/// Where the time of a run went (this session only; not part of the
+/// deterministic record).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct RunTiming {
+    /// Total wall time of [`Pso::run`].
+    pub wall: Duration,
+    /// Waiting for batches of evaluations.
+    pub evaluation: Duration,
+    /// The optimiser's own arithmetic: moves (`ask`) and best updates (`tell`).
+    pub swarm_update: Duration,
+    /// Writing history, best record and checkpoints (including fsync).
+    pub recording: Duration,
+    /// Evaluations performed in this session.
+    pub evaluations: u64,
+}
+
+/// Result of [`Pso::run`].
+#[derive(Debug, Clone)]
+pub struct RunOutcome {
+    /// Completed or interrupted.
+    pub status: RunStatus,
+    /// Final state and full history (what `checkpoint.json` holds).
+    pub checkpoint: Checkpoint,
+    /// Time accounting of this session.
+    pub timing: RunTiming,
+}
+
+impl RunOutcome {
+    /// Best so far.
+    pub fn best(&self) -> Option<&GlobalBest> {
+        self.checkpoint.state.best.as_ref()
+    }
+
+    /// One record per completed iteration.
+    pub fn history(&self) -> &[IterationRecord] {
+        &self.checkpoint.history
+    }
+}
+
+enum Output {
+    Fresh {
+        dir: RunDir,
+        objective_info: serde_json::Value,
+    },
+    Resumed {
+        dir: RunDir,
+    },
+}
+
+impl Output {
+    fn dir(&self) -> &RunDir {
+        match self {
+            Output::Fresh { dir, .. } | Output::Resumed { dir } => dir,
+        }
+    }
+}
+
+type ProgressHook<'a> = Box<dyn FnMut(&Progress) + 'a>;
+type ParameterHook<'a> = Box<dyn Fn(&[f64]) -> serde_json::Value + 'a>;
+
+/// A configured optimisation run.
+///
+/// ```no_run
+/// use std::sync::atomic::AtomicBool;
+/// use pso::{testfns::{TestFunction, TestObjective}, Pso, PsoConfig, RunDir};
+///
+/// # fn main() -> Result<(), pso::PsoError> {
+/// static STOP: AtomicBool = AtomicBool::new(false);
+/// let objective = TestObjective::new(TestFunction::Sphere, 30);
+/// let outcome = Pso::new(&objective, PsoConfig::new(40, 2500, 1))?
+///     .threads(4)
+///     .stop_flag(&STOP)
+///     .on_progress(|p| eprintln!("{} {:e}", p.iteration, p.best_fitness))
+///     .run_dir(RunDir::create("runs/sphere")?, serde_json::json!({"function": "sphere"}))
+///     .run()?;
+/// println!("best {:?}", outcome.best().map(|b| b.fitness));
+/// # Ok(()) }
+/// ```
+pub struct Pso<'a, O: Objective> {
+    objective: &'a O,
+    swarm: Swarm,
+    history: Vec<IterationRecord>,
+    threads: usize,
+    checkpoint_every: usize,
+    stop: Option<&'a AtomicBool>,
+    progress: Option<ProgressHook<'a>>,
+    parameters: Option<ParameterHook<'a>>,
+    output: Option<Output>,
+}
+
+impl<'a, O: Objective> Pso<'a, O> {
+    /// A fresh run of `objective` (1 thread, no run directory, checkpoint every iteration).
+    pub fn new(objective: &'a O, config: PsoConfig) -> Result<Self> {
+        let problem = ProblemSignature::of(objective)?;
+        let swarm = Swarm::new(config, problem)?;
+        Ok(Self::with_swarm(objective, swarm, Vec::new()))
+    }
+
+    /// Continues from an in-memory checkpoint (e.g. [`RunOutcome::checkpoint`]
+    /// of an interrupted run). The objective must have the checkpoint's signature.
+    pub fn from_checkpoint(objective: &'a O, checkpoint: Checkpoint) -> Result<Self> {
+        let problem = ProblemSignature::of(objective)?;
+        if problem != checkpoint.problem {
+            return Err(PsoError::CheckpointMismatch(format!(
+                "objective is {problem:?}, checkpoint was taken for {:?}",
+                checkpoint.problem
+            )));
+        }
+        if checkpoint.history.len() != checkpoint.state.iteration {
+            return Err(PsoError::CheckpointMismatch(format!(
+                "{} history records for {} iterations",
+                checkpoint.history.len(),
+                checkpoint.state.iteration
+            )));
+        }
+        let metrics = problem.metric_names.len();
+        if checkpoint
+            .history
+            .iter()
+            .any(|r| r.metric_max.len() != metrics || r.metric_mean.len() != metrics)
+        {
+            return Err(PsoError::CheckpointMismatch(format!(
+                "history records do not have {metrics} metrics"
+            )));
+        }
+        let swarm = Swarm::from_state(checkpoint.config, problem, checkpoint.state)?;
+        Ok(Self::with_swarm(objective, swarm, checkpoint.history))
+    }
+
+    /// Continues the run recorded in `dir` from its last checkpoint (or from
+    /// the start if it was stopped before the first one). The result is
+    /// bit-identical to an uninterrupted run. `objective` must match the run's
+    /// recorded signature; rebuild it from [`RunDir::read_config`]'s
+    /// `objective` description.
+    pub fn resume(objective: &'a O, dir: RunDir) -> Result<Self> {
+        let config = dir.read_config()?;
+        let problem = ProblemSignature::of(objective)?;
+        if problem != config.problem {
+            return Err(PsoError::CheckpointMismatch(format!(
+                "objective is {problem:?}, the run in {} was made for {:?}",
+                dir.path().display(),
+                config.problem
+            )));
+        }
+        let mut pso = match dir.read_checkpoint()? {
+            Some(checkpoint) => {
+                if checkpoint.config != config.pso || checkpoint.problem != config.problem {
+                    return Err(PsoError::CheckpointMismatch(format!(
+                        "{} and {} describe different runs",
+                        RunDir::CHECKPOINT,
+                        RunDir::CONFIG
+                    )));
+                }
+                Self::from_checkpoint(objective, checkpoint)?
+            }
+            None => Self::new(objective, config.pso)?,
+        };
+        pso.output = Some(Output::Resumed { dir });
+        Ok(pso)
+    }
+
+    fn with_swarm(objective: &'a O, swarm: Swarm, history: Vec<IterationRecord>) -> Self {
+        Pso {
+            objective,
+            swarm,
+            history,
+            threads: 1,
+            checkpoint_every: 1,
+            stop: None,
+            progress: None,
+            parameters: None,
+            output: None,
+        }
+    }
+
+    /// Number of worker threads (default 1; 0 = all available cores). Does not
+    /// change the result.
+    pub fn threads(mut self, threads: usize) -> Self {
+        self.threads = if threads == 0 {
+            std::thread::available_parallelism().map_or(1, |n| n.get())
+        } else {
+            threads
+        };
+        self
+    }
+
+    /// Write `checkpoint.json` after every `n`-th iteration of this session
+    /// (default 1, i.e. after every iteration), and always at the end and on
+    /// interruption. Does not change the result, only how much work a crash
+    /// can lose.
+    pub fn checkpoint_every(mut self, n: usize) -> Self {
+        self.checkpoint_every = n.max(1);
+        self
+    }
+
+    /// Flag polled between evaluations and iterations (wire Ctrl-C to it). When
+    /// raised, the run checkpoints and returns [`RunStatus::Interrupted`]; a
+    /// partially evaluated iteration is discarded and redone on resume.
+    pub fn stop_flag(mut self, stop: &'a AtomicBool) -> Self {
+        self.stop = Some(stop);
+        self
+    }
+
+    /// Called after every iteration (on the calling thread).
+    pub fn on_progress(mut self, callback: impl FnMut(&Progress) + 'a) -> Self {
+        self.progress = Some(Box::new(callback));
+        self
+    }
+
+    /// Maps a position to named parameters for `best.json` (e.g. the controller's
+    /// knot angles, stiffnesses and dampings).
+    pub fn parameters(mut self, hook: impl Fn(&[f64]) -> serde_json::Value + 'a) -> Self {
+        self.parameters = Some(Box::new(hook));
+        self
+    }
+
+    /// Records a fresh run in `dir` (`config.json` with `objective_info`,
+    /// checkpoints, `history.csv`, `best.json`). For a resumed run the
+    /// directory is already set and this replaces it.
+    pub fn run_dir(mut self, dir: RunDir, objective_info: serde_json::Value) -> Self {
+        self.output = Some(Output::Fresh {
+            dir,
+            objective_info,
+        });
+        self
+    }
+
+    /// The swarm in its current state.
+    pub fn swarm(&self) -> &Swarm {
+        &self.swarm
+    }
+
+    /// Runs until all iterations are done or the stop flag is raised.
+    pub fn run(mut self) -> Result<RunOutcome> {
+        let started = Instant::now();
+        let mut timing = RunTiming::default();
+        let metric_names = self.swarm.problem().metric_names.clone();
+
+        let mut history_writer = match &self.output {
+            Some(Output::Fresh {
+                dir,
+                objective_info,
+            }) => {
+                dir.write_config(&RunConfig {
+                    format_version: FORMAT_VERSION,
+                    pso: self.swarm.config().clone(),
+                    problem: self.swarm.problem().clone(),
+                    objective: objective_info.clone(),
+                })?;
+                let writer = dir.restart_history(&metric_names, &self.history)?;
+                self.write_checkpoint()?;
+                Some(writer)
+            }
+            Some(Output::Resumed { dir }) => {
+                Some(dir.restart_history(&metric_names, &self.history)?)
+            }
+            None => None,
+        };
+        timing.recording += started.elapsed();
+
+        let status = if self.swarm.is_finished() {
+            RunStatus::Completed
+        } else {
+            let objective = self.objective;
+            let threads = self.threads;
+            let stop = self.stop;
+            std::thread::scope(|scope| -> Result<RunStatus> {
+                let mut evaluator = Evaluator::start(scope, objective, threads, stop)?;
+                self.drive(
+                    &mut evaluator,
+                    history_writer.as_mut(),
+                    &metric_names,
+                    &mut timing,
+                )
+            })?
+        };
+
+        timing.wall = started.elapsed();
+        Ok(RunOutcome {
+            status,
+            checkpoint: Checkpoint {
+                format_version: FORMAT_VERSION,
+                config: self.swarm.config().clone(),
+                problem: self.swarm.problem().clone(),
+                state: self.swarm.state(),
+                history: self.history,
+            },
+            timing,
+        })
+    }
+
+    fn stop_requested(&self) -> bool {
+        self.stop.is_some_and(|s| s.load(Ordering::Relaxed))
+    }
+
+    fn drive(
+        &mut self,
+        evaluator: &mut Evaluator<'_, O>,
+        mut history_writer: Option<&mut HistoryWriter>,
+        metric_names: &[String],
+        timing: &mut RunTiming,
+    ) -> Result<RunStatus> {
+        let iterations = self.swarm.config().iterations;
+        let mut since_checkpoint = 0usize;
+        loop {
+            if self.stop_requested() {
+                self.write_checkpoint()?;
+                return Ok(RunStatus::Interrupted);
+            }
+            if self.swarm.is_finished() {
+                return Ok(RunStatus::Completed);
+            }
+
+            let t = Instant::now();
+            self.swarm.ask();
+            timing.swarm_update += t.elapsed();
+
+            let t = Instant::now();
+            let outcome = evaluator.evaluate(self.swarm.ask())?;
+            let batch_time = t.elapsed();
+            timing.evaluation += batch_time;
+            let evaluations = match outcome {
+                BatchOutcome::Done(e) => e,
+                BatchOutcome::Stopped => {
+                    // The moved positions are saved as awaiting evaluation.
+                    self.write_checkpoint()?;
+                    return Ok(RunStatus::Interrupted);
+                }
+            };
+            timing.evaluations += evaluations.len() as u64;
+
+            let t = Instant::now();
+            let told = self.swarm.tell(&evaluations)?;
+            timing.swarm_update += t.elapsed();
+
+            let t = Instant::now();
+            if let Some(writer) = history_writer.as_deref_mut() {
+                writer.append(&told.record)?;
+            }
+            self.history.push(told.record.clone());
+            if let (Some(output), true) = (&self.output, told.improved) {
+                if let Some(best) = self.swarm.best() {
+                    let parameters = self.parameters.as_ref().map(|hook| hook(&best.position));
+                    output
+                        .dir()
+                        .write_best(&BestRecord::new(best, metric_names, parameters))?;
+                }
+            }
+            let iteration = self.swarm.iteration();
+            since_checkpoint += 1;
+            if since_checkpoint >= self.checkpoint_every || self.swarm.is_finished() {
+                self.write_checkpoint()?;
+                since_checkpoint = 0;
+            }
+            timing.recording += t.elapsed();
+
+            if let Some(progress) = self.progress.as_mut() {
+                let seconds = batch_time.as_secs_f64();
+                progress(&Progress {
+                    iteration,
+                    iterations,
+                    evaluations: self.swarm.evaluations(),
+                    best_fitness: told.record.best_fitness,
+                    mean_fitness: told.record.mean_fitness,
+                    evaluations_per_second: if seconds > 0.0 {
+                        evaluations.len() as f64 / seconds
+                    } else {
+                        f64::INFINITY
+                    },
+                    improved: told.improved,
+                });
+            }
+        }
+    }
+
+    fn write_checkpoint(&self) -> Result<()> {
+        let Some(output) = &self.output else {
+            return Ok(());
+        };
+        let state = self.swarm.state();
+        output.dir().write_checkpoint(&CheckpointView {
+            format_version: FORMAT_VERSION,
+            config: self.swarm.config(),
+            problem: self.swarm.problem(),
+            state: &state,
+            history: &self.history,
+        })
+    }
+}

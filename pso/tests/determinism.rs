@@ -1,0 +1,193 @@
+//! Same seed → bit-identical results for any thread count, and workers that
+//! live on their own thread for the whole run.
+
+use std::cell::Cell;
+use std::collections::HashSet;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Mutex;
+use std::thread::ThreadId;
+use std::time::Duration;
+
+use pso::testfns::TestFunction;
+use pso::{Evaluation, Objective, Pso, PsoConfig, PsoError, SeedParams, Variant};
+
+/// Rastrigin with metrics, a per-evaluation sleep that varies with the
+/// position (so threads finish out of order), and bookkeeping of the workers.
+struct Shuffled {
+    dim: usize,
+    workers_created: AtomicUsize,
+    worker_threads: Mutex<HashSet<ThreadId>>,
+}
+
+/// Deliberately `!Send` (holds a `Cell` and a thread id checked on every use),
+/// like an FMU instance.
+struct PinnedWorker {
+    thread: ThreadId,
+    evaluations: Cell<u64>,
+    _not_send: std::marker::PhantomData<*const ()>,
+}
+
+impl Objective for Shuffled {
+    type Worker = PinnedWorker;
+    type Error = std::convert::Infallible;
+
+    fn bounds(&self) -> Vec<(f64, f64)> {
+        vec![(-5.12, 5.12); self.dim]
+    }
+    fn metric_names(&self) -> Vec<String> {
+        vec!["value".into(), "first_coordinate".into()]
+    }
+    fn goal(&self) -> pso::Goal {
+        pso::Goal::Minimize
+    }
+    fn new_worker(&self) -> Result<PinnedWorker, Self::Error> {
+        self.workers_created.fetch_add(1, Ordering::SeqCst);
+        let thread = std::thread::current().id();
+        self.worker_threads.lock().unwrap().insert(thread);
+        Ok(PinnedWorker {
+            thread,
+            evaluations: Cell::new(0),
+            _not_send: std::marker::PhantomData,
+        })
+    }
+    fn evaluate(&self, worker: &mut PinnedWorker, x: &[f64]) -> Evaluation {
+        assert_eq!(
+            worker.thread,
+            std::thread::current().id(),
+            "worker moved between threads"
+        );
+        worker.evaluations.set(worker.evaluations.get() + 1);
+        let jitter_us = (x[0].abs() * 1000.0) as u64 % 200;
+        std::thread::sleep(Duration::from_micros(jitter_us));
+        let value = TestFunction::Rastrigin.value(x);
+        // A NaN now and then exercises the "non-finite is worst" path in every thread.
+        let fitness = if x[1] > 4.5 { f64::NAN } else { value };
+        Evaluation::new(fitness, vec![value, x[0]])
+    }
+}
+
+fn shuffled() -> Shuffled {
+    Shuffled {
+        dim: 6,
+        workers_created: AtomicUsize::new(0),
+        worker_threads: Mutex::new(HashSet::new()),
+    }
+}
+
+fn final_state_json(variant: Variant, threads: usize) -> String {
+    let objective = shuffled();
+    let config = PsoConfig::new(24, 30, 77).with_variant(variant);
+    let outcome = Pso::new(&objective, config)
+        .unwrap()
+        .threads(threads)
+        .run()
+        .unwrap();
+    assert_eq!(
+        objective.workers_created.load(Ordering::SeqCst),
+        threads,
+        "one worker per thread per run"
+    );
+    let caller = std::thread::current().id();
+    let threads_used = objective.worker_threads.lock().unwrap();
+    assert_eq!(threads_used.len(), threads);
+    assert_eq!(
+        threads_used.contains(&caller),
+        threads == 1,
+        "1 thread evaluates inline"
+    );
+    serde_json::to_string(&outcome.checkpoint).unwrap()
+}
+
+#[test]
+fn spso2011_is_bit_identical_for_1_2_4_threads() {
+    let one = final_state_json(Variant::default(), 1);
+    assert_eq!(one, final_state_json(Variant::default(), 2));
+    assert_eq!(one, final_state_json(Variant::default(), 4));
+}
+
+#[test]
+fn seed_variant_is_bit_identical_for_1_2_4_threads() {
+    let v = Variant::Seed(SeedParams::default());
+    let one = final_state_json(v.clone(), 1);
+    assert_eq!(one, final_state_json(v.clone(), 2));
+    assert_eq!(one, final_state_json(v, 4));
+}
+
+#[test]
+fn different_seeds_give_different_runs() {
+    let objective = shuffled();
+    let run = |seed| {
+        let outcome = Pso::new(&objective, PsoConfig::new(8, 3, seed))
+            .unwrap()
+            .run()
+            .unwrap();
+        serde_json::to_string(&outcome.checkpoint.state).unwrap()
+    };
+    assert_ne!(run(1), run(2));
+}
+
+/// An objective whose workers cannot be created (e.g. a missing FMU).
+struct Unavailable;
+
+#[derive(Debug, thiserror::Error)]
+#[error("body.fmu not found")]
+struct Missing;
+
+impl Objective for Unavailable {
+    type Worker = ();
+    type Error = Missing;
+    fn bounds(&self) -> Vec<(f64, f64)> {
+        vec![(0.0, 1.0)]
+    }
+    fn new_worker(&self) -> Result<(), Missing> {
+        Err(Missing)
+    }
+    fn evaluate(&self, _: &mut (), _: &[f64]) -> Evaluation {
+        Evaluation::fitness_only(0.0)
+    }
+}
+
+/// An objective that panics on part of the box.
+struct Panicky;
+
+impl Objective for Panicky {
+    type Worker = ();
+    type Error = std::convert::Infallible;
+    fn bounds(&self) -> Vec<(f64, f64)> {
+        vec![(0.0, 1.0)]
+    }
+    fn new_worker(&self) -> Result<(), Self::Error> {
+        Ok(())
+    }
+    fn evaluate(&self, _: &mut (), x: &[f64]) -> Evaluation {
+        if x[0] > 0.5 {
+            panic!("simulation bug at {}", x[0]);
+        }
+        Evaluation::fitness_only(x[0])
+    }
+}
+
+#[test]
+fn worker_creation_failure_and_panics_are_errors_not_hangs() {
+    for threads in [1, 3] {
+        let err = Pso::new(&Unavailable, PsoConfig::new(4, 2, 1))
+            .unwrap()
+            .threads(threads)
+            .run()
+            .unwrap_err();
+        assert!(matches!(err, PsoError::Worker { .. }), "{err}");
+        assert!(err.to_string().contains("body.fmu not found"), "{err}");
+
+        let err = Pso::new(&Panicky, PsoConfig::new(16, 2, 1))
+            .unwrap()
+            .threads(threads)
+            .run()
+            .unwrap_err();
+        match err {
+            PsoError::EvaluationPanicked { message, .. } => {
+                assert!(message.contains("simulation bug"), "{message}")
+            }
+            other => panic!("unexpected {other}"),
+        }
+    }
+}

@@ -1,0 +1,367 @@
+//! Checkpoint / resume through the stop flag, and clear errors for damaged runs.
+
+use std::fs;
+use std::path::Path;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+
+use pso::testfns::{TestFunction, TestObjective};
+use pso::{
+    Evaluation, Objective, Pso, PsoConfig, PsoError, RunDir, RunStatus, SeedParams, Variant,
+};
+use serde_json::json;
+
+const FILES: [&str; 4] = [
+    RunDir::CONFIG,
+    RunDir::CHECKPOINT,
+    RunDir::HISTORY,
+    RunDir::BEST,
+];
+
+fn info() -> serde_json::Value {
+    json!({"function": "rastrigin", "dim": 5})
+}
+
+fn objective() -> TestObjective {
+    TestObjective::new(TestFunction::Rastrigin, 5)
+}
+
+fn parameters(x: &[f64]) -> serde_json::Value {
+    json!({ "x0": x[0], "norm": x.iter().map(|a| a * a).sum::<f64>().sqrt() })
+}
+
+fn uninterrupted(dir: &Path, config: PsoConfig) {
+    let objective = objective();
+    let outcome = Pso::new(&objective, config)
+        .unwrap()
+        .parameters(parameters)
+        .run_dir(RunDir::create(dir).unwrap(), info())
+        .run()
+        .unwrap();
+    assert_eq!(outcome.status, RunStatus::Completed);
+}
+
+fn assert_same_files(a: &Path, b: &Path) {
+    for name in FILES {
+        let (fa, fb) = (
+            fs::read(a.join(name)).unwrap(),
+            fs::read(b.join(name)).unwrap(),
+        );
+        assert!(
+            fa == fb,
+            "{name} differs between {} and {}",
+            a.display(),
+            b.display()
+        );
+    }
+}
+
+#[test]
+fn stop_between_iterations_then_resume_equals_uninterrupted() {
+    for variant in [Variant::default(), Variant::Seed(SeedParams::default())] {
+        let tmp = tempfile::tempdir().unwrap();
+        let config = PsoConfig::new(12, 40, 9).with_variant(variant);
+        uninterrupted(&tmp.path().join("whole"), config.clone());
+
+        let objective = objective();
+        let stop = AtomicBool::new(false);
+        let parts = tmp.path().join("parts");
+        let mut stops_at = vec![];
+        // Interrupt twice (after iterations 7 and 23), resuming each time with
+        // a different thread count.
+        let first = Pso::new(&objective, config.clone())
+            .unwrap()
+            .threads(2)
+            .stop_flag(&stop)
+            .parameters(parameters)
+            .on_progress(|p| {
+                if p.iteration == 7 {
+                    stop.store(true, Ordering::SeqCst)
+                }
+            })
+            .run_dir(RunDir::create(&parts).unwrap(), info())
+            .run()
+            .unwrap();
+        assert_eq!(first.status, RunStatus::Interrupted);
+        stops_at.push(first.checkpoint.state.iteration);
+        stop.store(false, Ordering::SeqCst);
+
+        let second = Pso::resume(&objective, RunDir::open(&parts).unwrap())
+            .unwrap()
+            .threads(3)
+            .stop_flag(&stop)
+            .parameters(parameters)
+            .on_progress(|p| {
+                if p.iteration == 23 {
+                    stop.store(true, Ordering::SeqCst)
+                }
+            })
+            .run()
+            .unwrap();
+        assert_eq!(second.status, RunStatus::Interrupted);
+        stops_at.push(second.checkpoint.state.iteration);
+        stop.store(false, Ordering::SeqCst);
+
+        let last = Pso::resume(&objective, RunDir::open(&parts).unwrap())
+            .unwrap()
+            .parameters(parameters)
+            .run()
+            .unwrap();
+        assert_eq!(last.status, RunStatus::Completed);
+        assert_eq!(stops_at, vec![7, 23]);
+        assert_same_files(&tmp.path().join("whole"), &parts);
+
+        // Resuming a finished run is a no-op that changes nothing.
+        let again = Pso::resume(&objective, RunDir::open(&parts).unwrap())
+            .unwrap()
+            .run()
+            .unwrap();
+        assert_eq!(again.status, RunStatus::Completed);
+        assert_eq!(again.timing.evaluations, 0);
+        assert_same_files(&tmp.path().join("whole"), &parts);
+    }
+}
+
+/// Rastrigin that raises the stop flag from inside an evaluation, i.e. in the
+/// middle of a batch.
+struct StopsMidBatch<'a> {
+    inner: TestObjective,
+    stop: &'a AtomicBool,
+    count: AtomicUsize,
+    stop_at: usize,
+}
+
+impl Objective for StopsMidBatch<'_> {
+    type Worker = ();
+    type Error = std::convert::Infallible;
+    fn bounds(&self) -> Vec<(f64, f64)> {
+        self.inner.bounds()
+    }
+    fn goal(&self) -> pso::Goal {
+        self.inner.goal()
+    }
+    fn metric_names(&self) -> Vec<String> {
+        self.inner.metric_names()
+    }
+    fn new_worker(&self) -> Result<(), Self::Error> {
+        Ok(())
+    }
+    fn evaluate(&self, w: &mut (), x: &[f64]) -> Evaluation {
+        if self.count.fetch_add(1, Ordering::SeqCst) + 1 == self.stop_at {
+            self.stop.store(true, Ordering::SeqCst);
+        }
+        self.inner.evaluate(w, x)
+    }
+}
+
+#[test]
+fn stop_in_the_middle_of_a_batch_then_resume_equals_uninterrupted() {
+    for threads in [1, 2] {
+        let tmp = tempfile::tempdir().unwrap();
+        let config = PsoConfig::new(10, 15, 4);
+        uninterrupted(&tmp.path().join("whole"), config.clone());
+
+        let stop = AtomicBool::new(false);
+        let stopping = StopsMidBatch {
+            inner: objective(),
+            stop: &stop,
+            count: AtomicUsize::new(0),
+            stop_at: 10 * 5 + 4, // 4th evaluation of iteration 6
+        };
+        let parts = tmp.path().join("parts");
+        let interrupted = Pso::new(&stopping, config.clone())
+            .unwrap()
+            .threads(threads)
+            .stop_flag(&stop)
+            .parameters(parameters)
+            .run_dir(RunDir::create(&parts).unwrap(), info())
+            .run()
+            .unwrap();
+        assert_eq!(interrupted.status, RunStatus::Interrupted);
+        assert_eq!(
+            interrupted.checkpoint.state.iteration, 5,
+            "the partial iteration is not counted"
+        );
+        assert!(interrupted.checkpoint.state.awaiting_evaluation);
+
+        let resumed = Pso::resume(&objective(), RunDir::open(&parts).unwrap())
+            .unwrap()
+            .parameters(parameters)
+            .run()
+            .unwrap();
+        assert_eq!(resumed.status, RunStatus::Completed);
+        assert_same_files(&tmp.path().join("whole"), &parts);
+    }
+}
+
+#[test]
+fn checkpoint_interval_does_not_change_the_result() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = PsoConfig::new(8, 20, 6);
+    uninterrupted(&tmp.path().join("whole"), config.clone());
+    let sparse = tmp.path().join("sparse");
+    let objective = objective();
+    Pso::new(&objective, config)
+        .unwrap()
+        .checkpoint_every(7)
+        .parameters(parameters)
+        .run_dir(RunDir::create(&sparse).unwrap(), info())
+        .run()
+        .unwrap();
+    assert_same_files(&tmp.path().join("whole"), &sparse);
+}
+
+#[test]
+fn run_files_have_the_documented_content() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("run");
+    uninterrupted(&dir, PsoConfig::new(6, 9, 2));
+    let run = RunDir::open(&dir).unwrap();
+    let config = run.read_config().unwrap();
+    assert_eq!(config.objective, info());
+    assert_eq!(config.problem.dim, 5);
+
+    let history = fs::read_to_string(dir.join(RunDir::HISTORY)).unwrap();
+    let mut lines = history.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "iteration,evaluations,best_fitness,mean_fitness,mean_speed,value_max,value_mean"
+    );
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 9);
+    for (k, row) in rows.iter().enumerate() {
+        assert_eq!(row[0] as usize, k + 1);
+        assert_eq!(row[1] as usize, 6 * (k + 1));
+        assert!(
+            row[2] <= row[3] && row[3] <= row[5],
+            "best <= mean <= max of the value metric"
+        );
+        assert_eq!(row[3], row[6], "fitness is the value metric here");
+    }
+
+    let best = run.read_best().unwrap().unwrap();
+    let checkpoint = run.read_checkpoint().unwrap().unwrap();
+    let global = checkpoint.state.best.unwrap();
+    assert_eq!(best.position, global.position);
+    assert_eq!(best.fitness, rows.last().unwrap()[2]);
+    assert_eq!(best.metrics.get("value"), Some(best.fitness));
+    assert_eq!(best.parameters.unwrap()["x0"], json!(global.position[0]));
+}
+
+#[test]
+fn damaged_or_mismatched_runs_give_clear_errors() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("run");
+    uninterrupted(&dir, PsoConfig::new(6, 5, 2));
+    let objective = objective();
+    let reopen = || Pso::resume(&objective, RunDir::open(&dir).unwrap()).map(|_| ());
+
+    // A fresh run may not reuse the directory.
+    assert!(matches!(
+        RunDir::create(&dir),
+        Err(PsoError::RunDirInUse(..))
+    ));
+
+    // Wrong objective.
+    let other = TestObjective::new(TestFunction::Rastrigin, 6);
+    let err = Pso::resume(&other, RunDir::open(&dir).unwrap())
+        .map(|_| ())
+        .unwrap_err();
+    assert!(matches!(err, PsoError::CheckpointMismatch(_)), "{err}");
+
+    // Truncated checkpoint.
+    let checkpoint_path = dir.join(RunDir::CHECKPOINT);
+    let good = fs::read_to_string(&checkpoint_path).unwrap();
+    fs::write(&checkpoint_path, &good[..good.len() / 2]).unwrap();
+    let err = reopen().unwrap_err();
+    assert!(
+        matches!(
+            err,
+            PsoError::Malformed {
+                what: "checkpoint",
+                ..
+            }
+        ),
+        "{err}"
+    );
+    assert!(err.to_string().contains("checkpoint.json"), "{err}");
+
+    // Future format version.
+    fs::write(
+        &checkpoint_path,
+        good.replacen("\"format_version\":1", "\"format_version\":99", 1),
+    )
+    .unwrap();
+    assert!(matches!(
+        reopen().unwrap_err(),
+        PsoError::FormatVersion { found: 99, .. }
+    ));
+
+    // Parses but is inconsistent: a particle's random stream was tampered with.
+    let mut value: serde_json::Value = serde_json::from_str(&good).unwrap();
+    value["state"]["particles"][3]["rng"]["stream"] = json!(0);
+    fs::write(&checkpoint_path, value.to_string()).unwrap();
+    let err = reopen().unwrap_err();
+    assert!(matches!(err, PsoError::CheckpointMismatch(_)), "{err}");
+
+    // Checkpoint from a different configuration.
+    let mut value: serde_json::Value = serde_json::from_str(&good).unwrap();
+    value["config"]["seed"] = json!(3);
+    fs::write(&checkpoint_path, value.to_string()).unwrap();
+    assert!(matches!(
+        reopen().unwrap_err(),
+        PsoError::CheckpointMismatch(_)
+    ));
+    fs::write(&checkpoint_path, &good).unwrap();
+    reopen().unwrap();
+
+    // Garbage and invalid values in config.json.
+    let config_path = dir.join(RunDir::CONFIG);
+    let config = fs::read_to_string(&config_path).unwrap();
+    fs::write(&config_path, "not json").unwrap();
+    let err = reopen().unwrap_err();
+    assert!(
+        matches!(
+            err,
+            PsoError::Malformed {
+                what: "run config",
+                ..
+            }
+        ),
+        "{err}"
+    );
+    fs::write(
+        &config_path,
+        config.replacen("\"particles\": 6", "\"particles\": 0", 1),
+    )
+    .unwrap();
+    assert!(matches!(reopen().unwrap_err(), PsoError::InvalidConfig(_)));
+
+    // Not a run directory at all.
+    assert!(matches!(
+        RunDir::open(tmp.path().join("nothing")),
+        Err(PsoError::Io { .. })
+    ));
+}
+
+#[test]
+fn killed_before_the_first_checkpoint_restarts_from_scratch() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = PsoConfig::new(6, 8, 12);
+    uninterrupted(&tmp.path().join("whole"), config.clone());
+    // Simulate a crash right after config.json was written.
+    let crashed = tmp.path().join("crashed");
+    fs::create_dir_all(&crashed).unwrap();
+    fs::copy(
+        tmp.path().join("whole").join(RunDir::CONFIG),
+        crashed.join(RunDir::CONFIG),
+    )
+    .unwrap();
+    Pso::resume(&objective(), RunDir::open(&crashed).unwrap())
+        .unwrap()
+        .parameters(parameters)
+        .run()
+        .unwrap();
+    assert_same_files(&tmp.path().join("whole"), &crashed);
+}
