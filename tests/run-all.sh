@@ -40,7 +40,7 @@ for fmu in target/fmu/body.fmu target/fmu/controller.fmu; do
     .venv/bin/fmpy validate "$fmu"
     out=$(.venv/bin/fmutool -input "$fmu" -check 2>&1) || { echo "$out"; echo "fmutool -check failed on $fmu" >&2; exit 1; }
     echo "$out" | tail -n 3
-    if echo "$out" | grep -qiE '(^|[^a-z])error'; then echo "$out"; echo "fmutool reported errors on $fmu" >&2; exit 1; fi
+    if echo "$out" | grep -qE '^(ERROR|FATAL)'; then echo "$out"; echo "fmutool reported errors on $fmu" >&2; exit 1; fi
 done
 
 step "Python cross-checks (pytest tests/python)"

@@ -1,1 +1,39 @@
-//! placeholder
+//! # fmu-body: a 2D human wearing a massless exoskeleton, 9 degrees of freedom
+//!
+//! The physics core of `body.fmu` (SPEC 2), in plain Rust; it knows nothing of FMI.
+//!
+//! * Coordinates `q` ([`model::dof`]): pelvis x and y on two sliders (the pelvis is a massless
+//!   frame that cannot rotate), back (trunk pitch), and hip, knee, ankle of the left and right
+//!   leg. x forward, y up, angles counter-clockwise seen from the subject's right: hip flexion
+//!   (thigh forward) positive, knee flexion negative, ankle dorsiflexion positive; at all-zero
+//!   angles the trunk is upright, the legs hang straight and the feet point forward.
+//! * Forces: gravity, passive joint tissues (report Eq. 1-2, Table 1, applied as `−T`),
+//!   switchable joint stops, the back's saturated PD servo, Hunt-Crossley ground contact at the
+//!   heel and toe of each foot with elasto-plastic (stick-slip) friction, and the exoskeleton's
+//!   joint torques. Every force is a continuous function of the state: no impulses, no events.
+//! * Split as in MuJoCo: the constant [`BodyModel`] (parameters and derived constants) and the
+//!   mutable [`Body`] state; [`dynamics`] is the pipeline kinematics → mass matrix → forces →
+//!   solve, [`Body::step`] the fixed-step integrator with sub-stepping.
+//!
+//! ```
+//! use fmu_body::{scenario, Body, BodyModel};
+//! let s = scenario::swing();
+//! let model = BodyModel::new(s.params).unwrap();
+//! let mut body = Body::new(model, 0.0, s.q0, s.qd0);
+//! for _ in 0..100 {
+//!     body.step(1e-3).unwrap();
+//! }
+//! assert!(body.state.q[3] > -std::f64::consts::FRAC_PI_4); // the left leg swings forward
+//! ```
+
+pub mod contact;
+pub mod dynamics;
+pub mod fastmath;
+pub mod model;
+pub mod params;
+pub mod scenario;
+pub mod simulation;
+
+pub use model::{dof, BodyModel, JOINT_NAMES, NC, NJ, NQ};
+pub use params::{BodyParams, Method, ParamError};
+pub use simulation::{Body, BodyState, Outputs, StepError};

@@ -1,1 +1,727 @@
-//! placeholder
+//! # body: the FMI 2.0 Co-Simulation FMU of the human wearing the exoskeleton
+//!
+//! A thin wrapper of the [`fmu_body`] core: [`BodyFmu`] holds the FMU-facing values (every
+//! parameter of SPEC 7, the six torque inputs, the outputs) and a [`fmu_body::Body`] once
+//! initialised; `fmi_export` turns it into the C API.
+//!
+//! * Start values are the passive swing of SPEC 5.1, so `fmpy simulate body.fmu` shows it.
+//! * Outputs read straight from the state (joint angles and velocities, pelvis, back) are copied
+//!   after every step; the derived ones (centre of mass, ground forces, heel and toe, energies,
+//!   passive torques) need one more pass of the dynamics, so they are computed when first read
+//!   after a step and cached: a master that reads only the joint states does not pay for them.
+//!   None depends directly on the inputs.
+//! * `ground.height` is tunable (it can change between steps); every other parameter is fixed.
+
+use std::sync::OnceLock;
+
+use fmi_export::{Causality, DefaultExperiment, FmuModel, ModelError, Variability, Variable};
+use fmu_body::{dof, scenario, Body, BodyModel, BodyParams, Method, Outputs, JOINT_NAMES, NJ, NQ};
+use serde::{Deserialize, Serialize};
+
+fmi_export::export_fmi2!(BodyFmu);
+
+/// The FMU model: parameters, start values, inputs, outputs and the running body.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct BodyFmu {
+    /// Every physical parameter (segments, passive moments, stops, back, contact, solver step).
+    pub params: BodyParams,
+    /// `solver.method`: 0 semi-implicit Euler, 1 Heun (RK2), 2 RK4.
+    pub solver_method: i32,
+    /// Start coordinates (pelvis x, y, back, hip_l … ankle_r).
+    pub q0: [f64; NQ],
+    /// Start velocities.
+    pub qd0: [f64; NQ],
+    /// Exoskeleton torque inputs, hip_l … ankle_r (N·m).
+    pub torque: [f64; NJ],
+    pub outputs: Outputs,
+    /// The running body, `None` until `initialize`.
+    body: Option<Body>,
+    /// The derived outputs are older than the state.
+    derived_stale: bool,
+}
+
+impl BodyFmu {
+    /// A body built from the present parameters and start values.
+    fn build_body(&self, start_time: f64) -> Result<Body, ModelError> {
+        let method = Method::from_code(self.solver_method).ok_or_else(|| {
+            ModelError::InvalidParameter(format!(
+                "solver.method = {}: must be 0, 1 or 2",
+                self.solver_method
+            ))
+        })?;
+        let mut params = self.params;
+        params.solver.method = method;
+        let model =
+            BodyModel::new(params).map_err(|e| ModelError::InvalidParameter(e.to_string()))?;
+        for (i, v) in self.q0.iter().chain(self.qd0.iter()).enumerate() {
+            if !v.is_finite() {
+                return Err(ModelError::InvalidParameter(format!(
+                    "start value {i} of the state is not finite"
+                )));
+            }
+        }
+        Ok(Body::new(model, start_time, self.q0, self.qd0))
+    }
+
+    /// Copies the outputs that are plain state values.
+    fn copy_state_outputs(&mut self) {
+        let (q, qd) = match &self.body {
+            Some(body) => (body.state.q, body.state.qd),
+            None => (self.q0, self.qd0),
+        };
+        let o = &mut self.outputs;
+        o.angle.copy_from_slice(&q[dof::HIP_L..]);
+        o.velocity.copy_from_slice(&qd[dof::HIP_L..]);
+        o.pelvis = [q[dof::PELVIS_X], q[dof::PELVIS_Y]];
+        o.pelvis_velocity = [qd[dof::PELVIS_X], qd[dof::PELVIS_Y]];
+        o.back_angle = q[dof::BACK];
+        self.derived_stale = true;
+    }
+
+    /// Computes every output if the derived ones are stale. Before `initialize` they describe
+    /// the start values (all zero if the parameters are invalid).
+    fn refresh_derived(&mut self) {
+        if !self.derived_stale {
+            return;
+        }
+        self.derived_stale = false;
+        let outputs = match &mut self.body {
+            Some(body) => {
+                body.torque = self.torque;
+                body.outputs()
+            }
+            None => match self.build_body(0.0) {
+                Ok(mut body) => body.outputs(),
+                Err(_) => Outputs::default(),
+            },
+        };
+        self.outputs = outputs;
+    }
+}
+
+type Table = Vec<Variable<BodyFmu>>;
+
+/// Where a Real parameter lives in the model.
+type RealField = fn(&mut BodyFmu) -> &mut f64;
+
+/// Adds a fixed Real parameter.
+fn parameter(
+    table: &mut Table,
+    name: &str,
+    unit: &str,
+    description: &str,
+    field: impl Fn(&mut BodyFmu) -> &mut f64 + Send + Sync + 'static,
+) -> usize {
+    let mut v = Variable::real(name, Causality::Parameter, Variability::Fixed, field)
+        .description(description);
+    if !unit.is_empty() {
+        v = v.unit(unit);
+    }
+    table.push(v);
+    table.len() - 1
+}
+
+/// Adds a Real output; `derived` ones are computed on demand.
+fn output(
+    table: &mut Table,
+    name: &str,
+    unit: &str,
+    description: &str,
+    derived: bool,
+    field: impl Fn(&mut Outputs) -> &mut f64 + Send + Sync + 'static,
+) {
+    let v = if derived {
+        Variable::real(
+            name,
+            Causality::Output,
+            Variability::Continuous,
+            move |m: &mut BodyFmu| {
+                m.refresh_derived();
+                field(&mut m.outputs)
+            },
+        )
+    } else {
+        Variable::real(
+            name,
+            Causality::Output,
+            Variability::Continuous,
+            move |m: &mut BodyFmu| field(&mut m.outputs),
+        )
+    };
+    table.push(v.unit(unit).description(description));
+}
+
+fn build_table() -> Table {
+    let mut t: Table = Vec::new();
+    // ---- inputs
+    for (j, joint) in JOINT_NAMES.iter().enumerate() {
+        t.push(
+            Variable::real(
+                format!("{joint}.torque"),
+                Causality::Input,
+                Variability::Continuous,
+                move |m: &mut BodyFmu| &mut m.torque[j],
+            )
+            .unit("N.m")
+            .description("exoskeleton torque on the joint (positive: toward positive angle)"),
+        );
+    }
+    // ---- outputs
+    for (j, joint) in JOINT_NAMES.iter().enumerate() {
+        output(
+            &mut t,
+            &format!("{joint}.angle"),
+            "rad",
+            "joint angle",
+            false,
+            move |o| &mut o.angle[j],
+        );
+        output(
+            &mut t,
+            &format!("{joint}.velocity"),
+            "rad/s",
+            "joint angular velocity",
+            false,
+            move |o| &mut o.velocity[j],
+        );
+        output(
+            &mut t,
+            &format!("{joint}.passive_torque"),
+            "N.m",
+            "passive tissue torque applied to the joint (-T of Eq. 1)",
+            true,
+            move |o| &mut o.passive_torque[j],
+        );
+    }
+    output(&mut t, "pelvis.x", "m", "hip centre, forward", false, |o| {
+        &mut o.pelvis[0]
+    });
+    output(&mut t, "pelvis.y", "m", "hip centre, height", false, |o| {
+        &mut o.pelvis[1]
+    });
+    output(
+        &mut t,
+        "pelvis.vx",
+        "m/s",
+        "hip centre forward velocity",
+        false,
+        |o| &mut o.pelvis_velocity[0],
+    );
+    output(
+        &mut t,
+        "pelvis.vy",
+        "m/s",
+        "hip centre vertical velocity",
+        false,
+        |o| &mut o.pelvis_velocity[1],
+    );
+    output(
+        &mut t,
+        "back.angle",
+        "rad",
+        "trunk pitch relative to the pelvis",
+        false,
+        |o| &mut o.back_angle,
+    );
+    output(
+        &mut t,
+        "com.x",
+        "m",
+        "whole-body centre of mass, forward",
+        true,
+        |o| &mut o.com[0],
+    );
+    output(
+        &mut t,
+        "com.y",
+        "m",
+        "whole-body centre of mass, height",
+        true,
+        |o| &mut o.com[1],
+    );
+    for (leg, side) in ["l", "r"].iter().enumerate() {
+        output(
+            &mut t,
+            &format!("grf_{side}.x"),
+            "N",
+            "ground reaction force on the foot, forward",
+            true,
+            move |o| &mut o.grf[leg][0],
+        );
+        output(
+            &mut t,
+            &format!("grf_{side}.y"),
+            "N",
+            "ground reaction force on the foot, up",
+            true,
+            move |o| &mut o.grf[leg][1],
+        );
+    }
+    for (leg, side) in ["l", "r"].iter().enumerate() {
+        output(
+            &mut t,
+            &format!("heel_{side}.x"),
+            "m",
+            "heel contact point",
+            true,
+            move |o| &mut o.heel[leg][0],
+        );
+        output(
+            &mut t,
+            &format!("heel_{side}.y"),
+            "m",
+            "heel contact point",
+            true,
+            move |o| &mut o.heel[leg][1],
+        );
+        output(
+            &mut t,
+            &format!("toe_{side}.x"),
+            "m",
+            "toe contact point",
+            true,
+            move |o| &mut o.toe[leg][0],
+        );
+        output(
+            &mut t,
+            &format!("toe_{side}.y"),
+            "m",
+            "toe contact point",
+            true,
+            move |o| &mut o.toe[leg][1],
+        );
+    }
+    output(&mut t, "energy.kinetic", "J", "kinetic energy", true, |o| {
+        &mut o.kinetic_energy
+    });
+    output(
+        &mut t,
+        "energy.potential",
+        "J",
+        "gravity + elastic energy of the enabled passive tissues, stops, back spring, ground and friction springs",
+        true,
+        |o| &mut o.potential_energy,
+    );
+    // ---- start values
+    for (j, joint) in JOINT_NAMES.iter().enumerate() {
+        let i = dof::HIP_L + j;
+        parameter(
+            &mut t,
+            &format!("{joint}.angle0"),
+            "rad",
+            "initial joint angle",
+            move |m| &mut m.q0[i],
+        );
+        parameter(
+            &mut t,
+            &format!("{joint}.velocity0"),
+            "rad/s",
+            "initial joint velocity",
+            move |m| &mut m.qd0[i],
+        );
+    }
+    parameter(
+        &mut t,
+        "pelvis.x0",
+        "m",
+        "initial (or held) hip centre, forward",
+        |m| &mut m.q0[dof::PELVIS_X],
+    );
+    parameter(
+        &mut t,
+        "pelvis.y0",
+        "m",
+        "initial (or held) hip centre height",
+        |m| &mut m.q0[dof::PELVIS_Y],
+    );
+    parameter(
+        &mut t,
+        "pelvis.vx0",
+        "m/s",
+        "initial pelvis forward velocity (ignored if trunk_fixed)",
+        |m| &mut m.qd0[dof::PELVIS_X],
+    );
+    parameter(
+        &mut t,
+        "pelvis.vy0",
+        "m/s",
+        "initial pelvis vertical velocity (ignored if trunk_fixed)",
+        |m| &mut m.qd0[dof::PELVIS_Y],
+    );
+    parameter(&mut t, "back.angle0", "rad", "initial back angle", |m| {
+        &mut m.q0[dof::BACK]
+    });
+    parameter(
+        &mut t,
+        "back.velocity0",
+        "rad/s",
+        "initial back angular velocity",
+        |m| &mut m.qd0[dof::BACK],
+    );
+    // ---- modes
+    t.push(
+        Variable::boolean(
+            "trunk_fixed",
+            Causality::Parameter,
+            Variability::Fixed,
+            |m: &mut BodyFmu| &mut m.params.trunk_fixed,
+        )
+        .description("pelvis held at (pelvis.x0, pelvis.y0): the two sliders are locked"),
+    );
+    t.push(
+        Variable::real(
+            "ground.height",
+            Causality::Parameter,
+            Variability::Tunable,
+            |m: &mut BodyFmu| &mut m.params.ground_height,
+        )
+        .unit("m")
+        .description("height of the flat ground (tunable between steps)"),
+    );
+    parameter(
+        &mut t,
+        "gravity",
+        "m/s2",
+        "gravitational acceleration (down)",
+        |m| &mut m.params.gravity,
+    );
+    t.push(
+        Variable::boolean(
+            "passive.enabled",
+            Causality::Parameter,
+            Variability::Fixed,
+            |m: &mut BodyFmu| &mut m.params.passive.enabled,
+        )
+        .description("passive joint moments of Table 1 on"),
+    );
+    t.push(
+        Variable::boolean(
+            "stops.enabled",
+            Causality::Parameter,
+            Variability::Fixed,
+            |m: &mut BodyFmu| &mut m.params.stops.enabled,
+        )
+        .description("physical joint stops on"),
+    );
+    // ---- passive moments (Table 1)
+    type PassiveField = fn(&mut fmu_body::params::PassiveJointParams) -> &mut f64;
+    let passive_fields: [(&str, &str, &str, f64, PassiveField); 7] = [
+        ("m_min", "N.m", "Mmin", 0.0, |p| &mut p.m_min),
+        ("m_max", "N.m", "Mmax", 0.0, |p| &mut p.m_max),
+        ("p_min", "1/rad", "Pmin", 0.0, |p| &mut p.p_min),
+        ("p_max", "1/rad", "Pmax", 0.0, |p| &mut p.p_max),
+        ("damping", "N.m.s/rad", "b", 0.0, |p| &mut p.damping),
+        ("theta_min", "rad", "θmin", f64::NEG_INFINITY, |p| {
+            &mut p.theta_min
+        }),
+        ("theta_max", "rad", "θmax", f64::NEG_INFINITY, |p| {
+            &mut p.theta_max
+        }),
+    ];
+    for (k, joint) in ["hip", "knee", "ankle"].iter().enumerate() {
+        for (name, unit, symbol, min, field) in passive_fields {
+            let i = parameter(
+                &mut t,
+                &format!("passive.{joint}.{name}"),
+                unit,
+                &format!("{symbol} of Table 1"),
+                move |m| {
+                    let p = &mut m.params.passive;
+                    field(match k {
+                        0 => &mut p.hip,
+                        1 => &mut p.knee,
+                        _ => &mut p.ankle,
+                    })
+                },
+            );
+            if min.is_finite() {
+                t[i].min = Some(min);
+            }
+        }
+    }
+    // ---- stops, back, contact, solver
+    let i = parameter(
+        &mut t,
+        "stops.stiffness",
+        "N.m/rad",
+        "stop spring beyond theta_min/max -/+ stops.margin",
+        |m| &mut m.params.stops.stiffness,
+    );
+    t[i].min = Some(0.0);
+    let i = parameter(
+        &mut t,
+        "stops.damping",
+        "s/rad",
+        "stop damping per unit excursion rate: k·e·(1 + c·ė)",
+        |m| &mut m.params.stops.damping,
+    );
+    t[i].min = Some(0.0);
+    let i = parameter(
+        &mut t,
+        "stops.margin",
+        "rad",
+        "stops sit this far beyond Table 1's theta_min/theta_max",
+        |m| &mut m.params.stops.margin,
+    );
+    t[i].min = Some(0.0);
+    let i = parameter(
+        &mut t,
+        "back.stiffness",
+        "N.m/rad",
+        "back servo stiffness toward 0",
+        |m| &mut m.params.back.stiffness,
+    );
+    t[i].min = Some(0.0);
+    let i = parameter(
+        &mut t,
+        "back.damping",
+        "N.m.s/rad",
+        "back servo damping",
+        |m| &mut m.params.back.damping,
+    );
+    t[i].min = Some(0.0);
+    let i = parameter(
+        &mut t,
+        "back.max_torque",
+        "N.m",
+        "back servo torque limit",
+        |m| &mut m.params.back.max_torque,
+    );
+    t[i].min = Some(0.0);
+    let contact: [(&str, &str, &str, RealField, f64, f64); 6] = [
+        ("contact.stiffness", "N/m3", "k of F_n = k·δ³·(1 + c·δ̇)", |m| &mut m.params.contact.stiffness, 0.0, f64::INFINITY),
+        ("contact.restitution", "1", "coefficient of restitution (the report's bounce) at contact.reference_velocity; gives c", |m| &mut m.params.contact.restitution, 0.0, 1.0),
+        ("contact.reference_velocity", "m/s", "impact speed at which a point mass rebounds with exactly contact.restitution", |m| &mut m.params.contact.reference_velocity, 0.0, f64::INFINITY),
+        ("contact.friction", "1", "Coulomb coefficient μ", |m| &mut m.params.contact.friction, 0.0, f64::INFINITY),
+        ("contact.tangential_stiffness", "N/m", "stick-slip bristle stiffness per contact point", |m| &mut m.params.contact.tangential_stiffness, 0.0, f64::INFINITY),
+        ("contact.tangential_damping", "N.s/m", "stick-slip bristle damping per contact point", |m| &mut m.params.contact.tangential_damping, 0.0, f64::INFINITY),
+    ];
+    for (name, unit, description, field, min, max) in contact {
+        let i = parameter(&mut t, name, unit, description, field);
+        t[i].min = Some(min);
+        if max.is_finite() {
+            t[i].max = Some(max);
+        }
+    }
+    // ---- segments
+    let segment: [(&str, &str, &str, RealField, bool); 20] = [
+        (
+            "trunk.mass",
+            "kg",
+            "head-arms-trunk mass",
+            |m| &mut m.params.segments.trunk.mass,
+            true,
+        ),
+        (
+            "trunk.inertia",
+            "kg.m2",
+            "trunk inertia about its centre of mass",
+            |m| &mut m.params.segments.trunk.inertia,
+            true,
+        ),
+        (
+            "trunk.com_y",
+            "m",
+            "trunk centre of mass above the hip centre",
+            |m| &mut m.params.segments.trunk.com_y,
+            false,
+        ),
+        (
+            "thigh.mass",
+            "kg",
+            "thigh mass",
+            |m| &mut m.params.segments.thigh.mass,
+            true,
+        ),
+        (
+            "thigh.length",
+            "m",
+            "hip to knee",
+            |m| &mut m.params.segments.thigh.length,
+            true,
+        ),
+        (
+            "thigh.inertia",
+            "kg.m2",
+            "thigh inertia about its centre of mass",
+            |m| &mut m.params.segments.thigh.inertia,
+            true,
+        ),
+        (
+            "thigh.com",
+            "m",
+            "thigh centre of mass below the hip, along the thigh",
+            |m| &mut m.params.segments.thigh.com,
+            false,
+        ),
+        (
+            "shank.mass",
+            "kg",
+            "shank mass",
+            |m| &mut m.params.segments.shank.mass,
+            true,
+        ),
+        (
+            "shank.length",
+            "m",
+            "knee to ankle",
+            |m| &mut m.params.segments.shank.length,
+            true,
+        ),
+        (
+            "shank.inertia",
+            "kg.m2",
+            "shank inertia about its centre of mass",
+            |m| &mut m.params.segments.shank.inertia,
+            true,
+        ),
+        (
+            "shank.com",
+            "m",
+            "shank centre of mass below the knee, along the shank",
+            |m| &mut m.params.segments.shank.com,
+            false,
+        ),
+        (
+            "foot.mass",
+            "kg",
+            "foot mass",
+            |m| &mut m.params.segments.foot.mass,
+            true,
+        ),
+        (
+            "foot.inertia",
+            "kg.m2",
+            "foot inertia about its centre of mass",
+            |m| &mut m.params.segments.foot.inertia,
+            true,
+        ),
+        (
+            "foot.com_x",
+            "m",
+            "foot centre of mass forward of the ankle (foot frame)",
+            |m| &mut m.params.segments.foot.com_x,
+            false,
+        ),
+        (
+            "foot.com_y",
+            "m",
+            "foot centre of mass above the ankle (foot frame)",
+            |m| &mut m.params.segments.foot.com_y,
+            false,
+        ),
+        (
+            "foot.heel_x",
+            "m",
+            "heel contact point forward of the ankle",
+            |m| &mut m.params.segments.foot.heel_x,
+            false,
+        ),
+        (
+            "foot.heel_y",
+            "m",
+            "heel contact point above the ankle",
+            |m| &mut m.params.segments.foot.heel_y,
+            false,
+        ),
+        (
+            "foot.toe_x",
+            "m",
+            "toe contact point forward of the ankle",
+            |m| &mut m.params.segments.foot.toe_x,
+            false,
+        ),
+        (
+            "foot.toe_y",
+            "m",
+            "toe contact point above the ankle",
+            |m| &mut m.params.segments.foot.toe_y,
+            false,
+        ),
+        (
+            "solver.step",
+            "s",
+            "largest internal integration step",
+            |m| &mut m.params.solver.step,
+            true,
+        ),
+    ];
+    for (name, unit, description, field, positive) in segment {
+        let i = parameter(&mut t, name, unit, description, field);
+        if positive {
+            t[i].min = Some(0.0);
+        }
+    }
+    t.push(
+        Variable::integer(
+            "solver.method",
+            Causality::Parameter,
+            Variability::Fixed,
+            |m: &mut BodyFmu| &mut m.solver_method,
+        )
+        .range(0.0, 2.0)
+        .description("0 semi-implicit Euler, 1 Heun (RK2), 2 classical RK4"),
+    );
+    t
+}
+
+impl FmuModel for BodyFmu {
+    const MODEL_IDENTIFIER: &'static str = "body";
+    const MODEL_NAME: &'static str = "body";
+    const DESCRIPTION: &'static str =
+        "2D human (9 DOF: pelvis sliders, back, hip/knee/ankle x2) wearing a massless exoskeleton, with passive joints, stops and ground contact";
+
+    fn variables() -> &'static [Variable<Self>] {
+        static TABLE: OnceLock<Table> = OnceLock::new();
+        TABLE.get_or_init(build_table)
+    }
+
+    fn default_experiment() -> Option<DefaultExperiment> {
+        Some(DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 10.0,
+            tolerance: None,
+            step_size: Some(1e-3),
+        })
+    }
+
+    fn new() -> Self {
+        let swing = scenario::swing();
+        let mut fmu = BodyFmu {
+            params: swing.params,
+            solver_method: swing.params.solver.method.code(),
+            q0: swing.q0,
+            qd0: swing.qd0,
+            torque: [0.0; NJ],
+            outputs: Outputs::default(),
+            body: None,
+            derived_stale: true,
+        };
+        fmu.copy_state_outputs();
+        fmu
+    }
+
+    fn initialize(&mut self, start_time: f64) -> Result<(), ModelError> {
+        self.body = Some(self.build_body(start_time)?);
+        self.copy_state_outputs();
+        Ok(())
+    }
+
+    fn update_outputs(&mut self) {
+        self.copy_state_outputs();
+    }
+
+    fn do_step(&mut self, _current_time: f64, step_size: f64) -> Result<(), ModelError> {
+        let body = self
+            .body
+            .as_mut()
+            .ok_or_else(|| ModelError::StepFailed("the FMU is not initialised".into()))?;
+        body.torque = self.torque;
+        body.model.params.ground_height = self.params.ground_height;
+        let result = body
+            .step(step_size)
+            .map_err(|e| ModelError::StepFailed(e.to_string()));
+        self.copy_state_outputs();
+        result
+    }
+}

@@ -1,1 +1,438 @@
-//! placeholder
+//! # controller: the exoskeleton impedance controller as an FMI 2.0 Co-Simulation FMU
+//!
+//! A thin wrapper of [`fmu_controller`]: [`ControllerFmu`] holds the FMU's variables and a
+//! [`Controller`] built from them at initialisation; [`fmi_export`] supplies the C API.
+//!
+//! # Interface (SPEC 7)
+//!
+//! Joints `hip_l, knee_l, ankle_l, hip_r, knee_r, ankle_r`.
+//!
+//! * Inputs: `<joint>.angle` (rad), `<joint>.velocity` (rad/s).
+//! * Outputs: `<joint>.torque` (N·m, exoskeleton torque, direct feedthrough from the inputs),
+//!   `phase_l`, `phase_r` (rad, in `[0, 2π)`), and per joint the impedance set-point
+//!   `<joint>.theta_ref` (rad), `<joint>.theta_ref_rate` (rad/s), `<joint>.stiffness`
+//!   (N·m/rad), `<joint>.damping` (N·m·s/rad), so that the torque can be recomputed from the
+//!   outputs alone: `τ = −[k(θ − θ_ref) + b(θ̇ − θ̇_ref)]`.
+//! * Fixed parameters: the 72 knots `<hip|knee|ankle>.<theta_ref|stiffness|damping>.phase[1..4]`
+//!   and `.value[1..4]` (bounds as FMI min/max); `cpg.frequency` (Hz), `cpg.coupling`
+//!   (rad/s), `cpg.convergence` (1/s), `cpg.phase_l0`, `cpg.phase_r0` (rad); the standing
+//!   start values `<hip|knee|ankle>.theta_ref0`, `.stiffness0`, `.damping0`; `solver.method`
+//!   (0 = closed-form flow, exact for any step; 1 = RK4) and `solver.step` (s, RK4's
+//!   largest internal step).
+//!
+//! # Coupling
+//!
+//! The master sets the angles and velocities at `t`, reads the torques at `t` (computed from
+//! those inputs and the CPG state at `t`), then calls `fmi2DoStep(t, h)`, which advances the
+//! open-loop CPG to `t + h`. The inputs do not influence the CPG, so holding them over the
+//! step is exact.
+
+use std::sync::OnceLock;
+
+use fmi_export::{Causality, DefaultExperiment, FmuModel, ModelError, Variability, Variable};
+use fmu_controller::cpg::{Integrator, Leg};
+use fmu_controller::params::{self, ControllerParams, Joint, ParameterId, PARAMETER_COUNT};
+use fmu_controller::{
+    limits, Controller, ControllerConfig, CpgSettings, StandingPosture, JOINT_COUNT, JOINT_NAMES,
+};
+use serde::{Deserialize, Serialize};
+
+/// `solver.method` value of the closed-form flow (default).
+pub const SOLVER_EXACT: i32 = 0;
+/// `solver.method` value of fixed-step RK4.
+pub const SOLVER_RK4: i32 = 1;
+
+/// The controller FMU's variables and, once initialised, its running controller.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct ControllerFmu {
+    params: ControllerParams,
+    cpg: CpgSettings,
+    standing: StandingPosture,
+    /// [`SOLVER_EXACT`] or [`SOLVER_RK4`].
+    solver_method: i32,
+    /// Largest RK4 internal step (s).
+    solver_step: f64,
+    /// Joint angles (rad), input.
+    angle: [f64; JOINT_COUNT],
+    /// Joint angular velocities (rad/s), input.
+    velocity: [f64; JOINT_COUNT],
+    /// Exoskeleton torques (N·m), output.
+    torque: [f64; JOINT_COUNT],
+    /// `[phase_l, phase_r]` (rad), output.
+    phase: [f64; 2],
+    theta_ref: [f64; JOINT_COUNT],
+    theta_ref_rate: [f64; JOINT_COUNT],
+    stiffness: [f64; JOINT_COUNT],
+    damping: [f64; JOINT_COUNT],
+    /// Built by `initialize`; `None` before.
+    controller: Option<Controller>,
+}
+
+impl ControllerFmu {
+    /// The core configuration described by the present parameter values.
+    pub fn config(&self) -> ControllerConfig {
+        let integrator = match self.solver_method {
+            SOLVER_RK4 => Integrator::Rk4 {
+                max_step: self.solver_step,
+            },
+            _ => Integrator::ExactFlow,
+        };
+        ControllerConfig {
+            params: self.params.clone(),
+            cpg: self.cpg,
+            standing: self.standing,
+            integrator,
+        }
+    }
+
+    /// Validates the parameters and builds the controller; errors name the FMU variable.
+    fn build(&self) -> Result<Controller, ModelError> {
+        if !matches!(self.solver_method, SOLVER_EXACT | SOLVER_RK4) {
+            return Err(ModelError::InvalidParameter(format!(
+                "`solver.method` = {} is neither {SOLVER_EXACT} (exact flow) nor {SOLVER_RK4} (RK4)",
+                self.solver_method
+            )));
+        }
+        // The step bounds matter only for RK4, but a bad value is a mistake either way.
+        if !(self.solver_step.is_finite()
+            && (limits::SOLVER_STEP.0..=limits::SOLVER_STEP.1).contains(&self.solver_step))
+        {
+            return Err(ModelError::InvalidParameter(format!(
+                "`solver.step` = {} is outside [{}, {}]",
+                self.solver_step,
+                limits::SOLVER_STEP.0,
+                limits::SOLVER_STEP.1
+            )));
+        }
+        Controller::new(&self.config())
+            .map_err(|error| ModelError::InvalidParameter(error.to_string()))
+    }
+
+    /// Writes every output from `controller` and the present inputs.
+    fn write_outputs(&mut self, controller: &Controller) {
+        let references = controller.references();
+        for (slot, reference) in references.iter().enumerate() {
+            self.torque[slot] = reference.torque(self.angle[slot], self.velocity[slot]);
+            self.theta_ref[slot] = reference.theta_ref;
+            self.theta_ref_rate[slot] = reference.theta_ref_rate;
+            self.stiffness[slot] = reference.stiffness;
+            self.damping[slot] = reference.damping;
+        }
+        self.phase = Leg::ALL.map(|leg| controller.phase(leg));
+    }
+}
+
+fn real_parameter(
+    name: impl Into<String>,
+    field: impl Fn(&mut ControllerFmu) -> &mut f64 + Send + Sync + 'static,
+) -> Variable<ControllerFmu> {
+    Variable::real(name, Causality::Parameter, Variability::Fixed, field)
+}
+
+fn output(
+    name: impl Into<String>,
+    field: impl Fn(&mut ControllerFmu) -> &mut f64 + Send + Sync + 'static,
+) -> Variable<ControllerFmu> {
+    Variable::real(name, Causality::Output, Variability::Continuous, field)
+}
+
+fn knot_description(id: ParameterId) -> String {
+    let what = match id.curve {
+        params::Curve::ThetaRef => "reference angle",
+        params::Curve::Stiffness => "stiffness",
+        params::Curve::Damping => "damping",
+    };
+    match id.field {
+        params::KnotField::Phase => format!(
+            "gait phase of {} knot {} (0 = heel strike)",
+            what,
+            id.knot + 1
+        ),
+        params::KnotField::Value => format!("{} at knot {}", what, id.knot + 1),
+    }
+}
+
+fn build_table() -> Vec<Variable<ControllerFmu>> {
+    let mut table = Vec::new();
+    for index in 0..PARAMETER_COUNT {
+        let Some(id) = ParameterId::from_index(index) else {
+            continue;
+        };
+        let (min, max) = id.bounds();
+        table.push(
+            real_parameter(id.name(), move |m| m.params.value_mut(index))
+                .description(format!("{}: {}", id.joint.name(), knot_description(id)))
+                .unit(id.unit())
+                .range(min, max),
+        );
+    }
+    table.extend([
+        real_parameter("cpg.frequency", |m| &mut m.cpg.frequency_hz)
+            .description("intrinsic gait frequency f of both leg oscillators (omega = 2 pi f)")
+            .unit("Hz")
+            .range(limits::FREQUENCY_HZ.0, limits::FREQUENCY_HZ.1),
+        real_parameter("cpg.coupling", |m| &mut m.cpg.coupling)
+            .description("coupling gain K locking the legs half a cycle apart (difference relaxes at rate 2K)")
+            .unit("rad/s")
+            .range(limits::COUPLING.0, limits::COUPLING.1),
+        real_parameter("cpg.convergence", |m| &mut m.cpg.convergence)
+            .description("convergence factor c of the reference filters (Eq. 6): start-up decays as exp(-c t)")
+            .unit("1/s")
+            .range(limits::CONVERGENCE.0, limits::CONVERGENCE.1),
+        real_parameter("cpg.phase_l0", |m| &mut m.cpg.phase_l0)
+            .description("initial gait phase of the left leg (0 = heel strike)")
+            .unit("rad")
+            .range(limits::PHASE.0, limits::PHASE.1),
+        real_parameter("cpg.phase_r0", |m| &mut m.cpg.phase_r0)
+            .description("initial gait phase of the right leg")
+            .unit("rad")
+            .range(limits::PHASE.0, limits::PHASE.1),
+    ]);
+    for joint in Joint::ALL {
+        let j = joint.index();
+        let (min, max) = joint.angle_range();
+        let name = joint.name();
+        table.extend([
+            real_parameter(format!("{name}.theta_ref0"), move |m| {
+                &mut m.standing.theta_ref[j]
+            })
+            .description(format!(
+                "initial reference angle of both {name}s (standing posture)"
+            ))
+            .unit("rad")
+            .range(min, max),
+            real_parameter(format!("{name}.stiffness0"), move |m| {
+                &mut m.standing.stiffness[j]
+            })
+            .description(format!("initial stiffness of both {name}s"))
+            .unit("N.m/rad")
+            .range(limits::STIFFNESS.0, limits::STIFFNESS.1),
+            real_parameter(format!("{name}.damping0"), move |m| {
+                &mut m.standing.damping[j]
+            })
+            .description(format!("initial damping of both {name}s"))
+            .unit("N.m.s/rad")
+            .range(limits::DAMPING.0, limits::DAMPING.1),
+        ]);
+    }
+    table.push(
+        Variable::integer(
+            "solver.method",
+            Causality::Parameter,
+            Variability::Fixed,
+            |m: &mut ControllerFmu| &mut m.solver_method,
+        )
+        .description(
+            "0: closed-form flow of the CPG and filters (exact for any step); 1: fixed-step RK4",
+        )
+        .range(f64::from(SOLVER_EXACT), f64::from(SOLVER_RK4)),
+    );
+    table.push(
+        real_parameter("solver.step", |m| &mut m.solver_step)
+            .description("largest internal step of RK4 (solver.method = 1); communication steps are sub-stepped")
+            .unit("s")
+            .range(limits::SOLVER_STEP.0, limits::SOLVER_STEP.1),
+    );
+    for (slot, joint) in JOINT_NAMES.iter().enumerate() {
+        table.push(
+            Variable::real(
+                format!("{joint}.angle"),
+                Causality::Input,
+                Variability::Continuous,
+                move |m: &mut ControllerFmu| &mut m.angle[slot],
+            )
+            .description("joint angle")
+            .unit("rad"),
+        );
+        table.push(
+            Variable::real(
+                format!("{joint}.velocity"),
+                Causality::Input,
+                Variability::Continuous,
+                move |m: &mut ControllerFmu| &mut m.velocity[slot],
+            )
+            .description("joint angular velocity")
+            .unit("rad/s"),
+        );
+    }
+    for (slot, joint) in JOINT_NAMES.iter().enumerate() {
+        table.extend([
+            output(format!("{joint}.torque"), move |m| &mut m.torque[slot])
+                .description(
+                    "exoskeleton torque -[k (angle - theta_ref) + b (velocity - theta_ref_rate)]",
+                )
+                .unit("N.m")
+                .direct_feedthrough(),
+            output(format!("{joint}.theta_ref"), move |m| {
+                &mut m.theta_ref[slot]
+            })
+            .description("filtered reference angle")
+            .unit("rad"),
+            output(format!("{joint}.theta_ref_rate"), move |m| {
+                &mut m.theta_ref_rate[slot]
+            })
+            .description("reference angular velocity (right-hand side of Eq. 6)")
+            .unit("rad/s"),
+            output(format!("{joint}.stiffness"), move |m| {
+                &mut m.stiffness[slot]
+            })
+            .description("filtered stiffness, never negative")
+            .unit("N.m/rad"),
+            output(format!("{joint}.damping"), move |m| &mut m.damping[slot])
+                .description("filtered damping, never negative")
+                .unit("N.m.s/rad"),
+        ]);
+    }
+    table.extend([
+        output("phase_l", |m| &mut m.phase[0])
+            .description("gait phase of the left leg in [0, 2 pi)")
+            .unit("rad"),
+        output("phase_r", |m| &mut m.phase[1])
+            .description("gait phase of the right leg in [0, 2 pi)")
+            .unit("rad"),
+    ]);
+    table
+}
+
+impl FmuModel for ControllerFmu {
+    const MODEL_IDENTIFIER: &'static str = "controller";
+    const MODEL_NAME: &'static str = "Exoskeleton impedance controller";
+    const DESCRIPTION: &'static str =
+        "Phase-dependent impedance control of hips, knees and ankles: coupled leg oscillators, periodic monotone pchip curves, tau = -[k (theta - theta_ref) + b (dtheta - dtheta_ref)]";
+
+    fn variables() -> &'static [Variable<Self>] {
+        static TABLE: OnceLock<Vec<Variable<ControllerFmu>>> = OnceLock::new();
+        TABLE.get_or_init(build_table)
+    }
+
+    fn default_experiment() -> Option<DefaultExperiment> {
+        Some(DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 10.0,
+            tolerance: None,
+            step_size: Some(1e-3),
+        })
+    }
+
+    fn new() -> Self {
+        let mut fmu = ControllerFmu {
+            params: ControllerParams::default(),
+            cpg: CpgSettings::default(),
+            standing: StandingPosture::default(),
+            solver_method: SOLVER_EXACT,
+            solver_step: 1e-4,
+            angle: [0.0; JOINT_COUNT],
+            velocity: [0.0; JOINT_COUNT],
+            torque: [0.0; JOINT_COUNT],
+            phase: [0.0; 2],
+            theta_ref: [0.0; JOINT_COUNT],
+            theta_ref_rate: [0.0; JOINT_COUNT],
+            stiffness: [0.0; JOINT_COUNT],
+            damping: [0.0; JOINT_COUNT],
+            controller: None,
+        };
+        fmu.update_outputs();
+        fmu
+    }
+
+    fn initialize(&mut self, _start_time: f64) -> Result<(), ModelError> {
+        let controller = self.build()?;
+        self.write_outputs(&controller);
+        self.controller = Some(controller);
+        Ok(())
+    }
+
+    fn update_outputs(&mut self) {
+        match self.controller.take() {
+            Some(controller) => {
+                self.write_outputs(&controller);
+                self.controller = Some(controller);
+            }
+            // Before initialisation (a get in Initialization Mode): the outputs the present
+            // parameters would start from. Invalid parameters leave the outputs as they are;
+            // `initialize` will report them.
+            None => {
+                if let Ok(controller) = self.build() {
+                    self.write_outputs(&controller);
+                }
+            }
+        }
+    }
+
+    fn do_step(&mut self, _current_time: f64, step_size: f64) -> Result<(), ModelError> {
+        let Some(mut controller) = self.controller.take() else {
+            return Err(ModelError::StepFailed(
+                "the controller was not initialised".into(),
+            ));
+        };
+        controller.step(step_size);
+        self.write_outputs(&controller);
+        self.controller = Some(controller);
+        // Validated parameters keep the state finite (the flow is closed-form, RK4 is kept
+        // inside its stability region); this only guards against a broken invariant.
+        let outputs = self
+            .torque
+            .iter()
+            .chain(&self.theta_ref)
+            .chain(&self.theta_ref_rate)
+            .chain(&self.stiffness)
+            .chain(&self.damping);
+        if outputs.chain(&self.phase).any(|v| !v.is_finite()) {
+            return Err(ModelError::StepFailed(format!(
+                "the controller state turned non-finite over a step of {step_size} s"
+            )));
+        }
+        Ok(())
+    }
+}
+
+fmi_export::export_fmi2!(ControllerFmu);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn initialize_error(edit: impl FnOnce(&mut ControllerFmu)) -> String {
+        let mut fmu = ControllerFmu::new();
+        edit(&mut fmu);
+        match fmu.initialize(0.0) {
+            Err(ModelError::InvalidParameter(message)) => message,
+            other => panic!("expected InvalidParameter, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn initialize_names_the_invalid_variable() {
+        assert!(initialize_error(|m| m.cpg.coupling = 2e3).contains("cpg.coupling"));
+        assert!(initialize_error(|m| m.cpg.frequency_hz = f64::NAN).contains("cpg.frequency"));
+        assert!(initialize_error(|m| m.standing.damping[2] = 41.0).contains("ankle.damping0"));
+        assert!(initialize_error(|m| m.solver_method = 7).contains("solver.method"));
+        assert!(initialize_error(|m| m.solver_step = 0.0).contains("solver.step"));
+        let message = initialize_error(|m| *m.params.value_mut(5) = 2.0);
+        assert!(message.contains("hip.theta_ref.value[2]"), "{message}");
+    }
+
+    #[test]
+    fn outputs_before_initialization_reflect_the_parameters() {
+        let mut fmu = ControllerFmu::new();
+        assert_eq!(fmu.stiffness, [100.0; JOINT_COUNT]);
+        assert_eq!(fmu.phase, [0.0, std::f64::consts::PI]);
+        fmu.standing.theta_ref[1] = -0.3;
+        fmu.angle[1] = -0.5;
+        fmu.update_outputs();
+        assert_eq!(fmu.theta_ref[1], -0.3);
+        assert_eq!(fmu.theta_ref[4], -0.3);
+        assert!(fmu.controller.is_none());
+        // Knee bent beyond its reference: the exoskeleton straightens it (positive torque).
+        assert!(fmu.torque[1] > 0.0);
+    }
+
+    #[test]
+    fn step_before_initialization_fails_cleanly() {
+        let mut fmu = ControllerFmu::new();
+        assert!(matches!(
+            fmu.do_step(0.0, 1e-3),
+            Err(ModelError::StepFailed(_))
+        ));
+    }
+}

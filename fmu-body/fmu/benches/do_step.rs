@@ -1,0 +1,72 @@
+//! One co-simulation communication step through the FMU's C entry points, as the master does
+//! it: set the six torques, `fmi2DoStep(1 ms)`, get the twelve joint angles and velocities.
+//! 1 ms of simulated time per iteration, so the real-time factor is 1 ms / (time per iteration).
+//!
+//! `cargo bench -p body-fmu -- --warm-up-time 1 --measurement-time 3`
+
+#[path = "../tests/common/mod.rs"]
+mod common;
+
+use std::hint::black_box;
+
+use common::{vr, Fmu, JOINTS};
+use criterion::{criterion_group, criterion_main, Criterion};
+use fmi_export::types::fmi2Status;
+use fmu_body::scenario;
+
+fn start(s: &scenario::Scenario) -> Fmu {
+    let fmu = Fmu::instantiate();
+    fmu.enter_initialization();
+    for (j, joint) in JOINTS.iter().enumerate() {
+        fmu.set(&format!("{joint}.angle0"), s.q0[3 + j]);
+    }
+    fmu.set("pelvis.y0", s.q0[1]);
+    fmu.set("ground.height", s.params.ground_height);
+    fmu.set_bool("trunk_fixed", s.params.trunk_fixed);
+    assert_eq!(fmu.exit_initialization(), fmi2Status::fmi2OK);
+    fmu
+}
+
+fn communication_step(c: &mut Criterion) {
+    let torque_vrs: Vec<u32> = JOINTS.iter().map(|j| vr(&format!("{j}.torque"))).collect();
+    let state_vrs: Vec<u32> = JOINTS
+        .iter()
+        .map(|j| vr(&format!("{j}.angle")))
+        .chain(JOINTS.iter().map(|j| vr(&format!("{j}.velocity"))))
+        .collect();
+    for (name, s, hold) in [
+        ("swing", scenario::swing(), false),
+        ("standing", scenario::standing(), true),
+    ] {
+        let mut fmu = start(&s);
+        let target: [f64; 6] = std::array::from_fn(|j| s.q0[3 + j]);
+        let mut state = [0.0; 12];
+        fmu.get_real(&state_vrs, &mut state);
+        c.bench_function(&format!("body_do_step_1ms/{name}"), |b| {
+            b.iter(|| {
+                // Zero torque for the passive swing; the posture-holding PD when standing.
+                let torque = if hold {
+                    let angle: [f64; 6] = std::array::from_fn(|j| state[j]);
+                    let velocity: [f64; 6] = std::array::from_fn(|j| state[6 + j]);
+                    scenario::hold_posture(&angle, &velocity, &target)
+                } else {
+                    [0.0; 6]
+                };
+                fmu.set_real(&torque_vrs, black_box(&torque));
+                assert_eq!(fmu.step(1e-3), fmi2Status::fmi2OK);
+                fmu.get_real(&state_vrs, &mut state);
+                black_box(&state);
+            })
+        });
+        if hold {
+            // Still standing after all those steps.
+            assert!(
+                fmu.get("grf_l.y") + fmu.get("grf_r.y") > 600.0,
+                "the body fell during the benchmark"
+            );
+        }
+    }
+}
+
+criterion_group!(benches, communication_step);
+criterion_main!(benches);

@@ -1,0 +1,214 @@
+//! The body FMU through its exported C functions, against the core crate run directly.
+
+mod common;
+
+use common::{vr, Fmu, JOINTS};
+use fmi_export::types::fmi2Status;
+use fmu_body::{scenario, Body, BodyModel, Outputs};
+
+/// Every output of the FMU next to the core's value of it.
+fn compare(fmu: &Fmu, o: &Outputs, tolerance: f64) {
+    let mut pairs: Vec<(String, f64)> = Vec::new();
+    for (j, joint) in JOINTS.iter().enumerate() {
+        pairs.push((format!("{joint}.angle"), o.angle[j]));
+        pairs.push((format!("{joint}.velocity"), o.velocity[j]));
+        pairs.push((format!("{joint}.passive_torque"), o.passive_torque[j]));
+    }
+    for (leg, side) in ["l", "r"].iter().enumerate() {
+        pairs.push((format!("grf_{side}.x"), o.grf[leg][0]));
+        pairs.push((format!("grf_{side}.y"), o.grf[leg][1]));
+        pairs.push((format!("heel_{side}.x"), o.heel[leg][0]));
+        pairs.push((format!("heel_{side}.y"), o.heel[leg][1]));
+        pairs.push((format!("toe_{side}.x"), o.toe[leg][0]));
+        pairs.push((format!("toe_{side}.y"), o.toe[leg][1]));
+    }
+    for (name, value) in [
+        ("pelvis.x", o.pelvis[0]),
+        ("pelvis.y", o.pelvis[1]),
+        ("pelvis.vx", o.pelvis_velocity[0]),
+        ("pelvis.vy", o.pelvis_velocity[1]),
+        ("back.angle", o.back_angle),
+        ("com.x", o.com[0]),
+        ("com.y", o.com[1]),
+        ("energy.kinetic", o.kinetic_energy),
+        ("energy.potential", o.potential_energy),
+    ] {
+        pairs.push((name.to_string(), value));
+    }
+    for (name, expected) in pairs {
+        let got = fmu.get(&name);
+        assert!(
+            (got - expected).abs() <= tolerance * expected.abs().max(1.0),
+            "{name}: FMU {got}, core {expected}"
+        );
+    }
+}
+
+/// Sets a scenario's start values through the FMU's parameters.
+fn set_scenario(fmu: &Fmu, s: &scenario::Scenario) {
+    for (j, joint) in JOINTS.iter().enumerate() {
+        fmu.set(&format!("{joint}.angle0"), s.q0[3 + j]);
+        fmu.set(&format!("{joint}.velocity0"), s.qd0[3 + j]);
+    }
+    fmu.set("pelvis.x0", s.q0[0]);
+    fmu.set("pelvis.y0", s.q0[1]);
+    fmu.set("back.angle0", s.q0[2]);
+    fmu.set("ground.height", s.params.ground_height);
+    fmu.set_bool("trunk_fixed", s.params.trunk_fixed);
+    fmu.set_bool("stops.enabled", s.params.stops.enabled);
+}
+
+#[test]
+fn default_start_values_are_the_swing_and_match_the_core() {
+    let s = scenario::swing();
+    let mut fmu = Fmu::instantiate();
+    fmu.enter_initialization();
+    assert_eq!(fmu.exit_initialization(), fmi2Status::fmi2OK);
+    let mut core = Body::new(BodyModel::new(s.params).unwrap(), 0.0, s.q0, s.qd0);
+    compare(&fmu, &core.outputs(), 1e-12);
+    for i in 0..2000 {
+        assert_eq!(fmu.step(1e-3), fmi2Status::fmi2OK);
+        core.step(1e-3).unwrap();
+        if i % 100 == 99 {
+            compare(&fmu, &core.outputs(), 1e-12);
+        }
+    }
+    assert!((fmu.get("hip_l.angle") - core.state.q[3]).abs() < 1e-12);
+}
+
+#[test]
+fn impact_scenario_set_through_parameters_matches_the_core() {
+    let s = scenario::impact();
+    let mut fmu = Fmu::instantiate();
+    fmu.enter_initialization();
+    set_scenario(&fmu, &s);
+    assert_eq!(fmu.exit_initialization(), fmi2Status::fmi2OK);
+    let mut core = Body::new(BodyModel::new(s.params).unwrap(), 0.0, s.q0, s.qd0);
+    // Communication steps that are not multiples of the internal step, too.
+    for h in [1e-3, 2.5e-3, 0.3e-3, 10e-3].iter().cycle().take(400) {
+        assert_eq!(fmu.step(*h), fmi2Status::fmi2OK);
+        core.step(*h).unwrap();
+    }
+    compare(&fmu, &core.outputs(), 1e-12);
+    assert!(fmu.get("grf_l.y") > 10.0, "the feet rest on the ground");
+}
+
+#[test]
+fn standing_with_torque_inputs_matches_the_core() {
+    let s = scenario::standing();
+    let mut fmu = Fmu::instantiate();
+    fmu.enter_initialization();
+    set_scenario(&fmu, &s);
+    fmu.set_integer("solver.method", 2);
+    assert_eq!(fmu.exit_initialization(), fmi2Status::fmi2OK);
+    let mut params = s.params;
+    params.solver.method = fmu_body::Method::Rk4;
+    let mut core = Body::new(BodyModel::new(params).unwrap(), 0.0, s.q0, s.qd0);
+    let target: [f64; 6] = std::array::from_fn(|j| s.q0[3 + j]);
+    let torque_vrs: Vec<u32> = JOINTS.iter().map(|j| vr(&format!("{j}.torque"))).collect();
+    let state_vrs: Vec<u32> = JOINTS
+        .iter()
+        .map(|j| vr(&format!("{j}.angle")))
+        .chain(JOINTS.iter().map(|j| vr(&format!("{j}.velocity"))))
+        .collect();
+    let mut state = [0.0; 12];
+    for _ in 0..1000 {
+        assert_eq!(fmu.get_real(&state_vrs, &mut state), fmi2Status::fmi2OK);
+        let angle: [f64; 6] = std::array::from_fn(|j| state[j]);
+        let velocity: [f64; 6] = std::array::from_fn(|j| state[6 + j]);
+        let torque = scenario::hold_posture(&angle, &velocity, &target);
+        assert_eq!(fmu.set_real(&torque_vrs, &torque), fmi2Status::fmi2OK);
+        assert_eq!(fmu.step(1e-3), fmi2Status::fmi2OK);
+        core.torque = torque;
+        core.step(1e-3).unwrap();
+    }
+    compare(&fmu, &core.outputs(), 1e-12);
+    assert!((fmu.get("grf_l.y") + fmu.get("grf_r.y") - 75.0 * 9.81).abs() < 40.0);
+}
+
+#[test]
+fn invalid_parameters_fail_initialisation() {
+    for (name, value) in [
+        ("thigh.mass", 0.0),
+        ("contact.restitution", 0.0),
+        ("solver.step", 0.0),
+    ] {
+        let fmu = Fmu::instantiate();
+        fmu.enter_initialization();
+        fmu.set(name, value);
+        assert_eq!(
+            fmu.exit_initialization(),
+            fmi2Status::fmi2Error,
+            "{name} = {value}"
+        );
+    }
+    // Out of the declared range: refused already by the set.
+    let fmu = Fmu::instantiate();
+    fmu.enter_initialization();
+    assert_eq!(
+        fmu.set_real(&[vr("foot.mass")], &[-1.0]),
+        fmi2Status::fmi2Error
+    );
+}
+
+#[test]
+fn fmu_state_restores_the_run() {
+    let mut fmu = Fmu::instantiate();
+    fmu.enter_initialization();
+    set_scenario(&fmu, &scenario::slide());
+    assert_eq!(fmu.exit_initialization(), fmi2Status::fmi2OK);
+    for _ in 0..300 {
+        fmu.step(1e-3);
+    }
+    let mut saved = std::ptr::null_mut();
+    assert_eq!(
+        unsafe { body::fmi2GetFMUstate(fmu.c, &mut saved) },
+        fmi2Status::fmi2OK
+    );
+    let t_saved = fmu.time;
+    let run = |fmu: &mut Fmu| {
+        for _ in 0..300 {
+            assert_eq!(fmu.step(1e-3), fmi2Status::fmi2OK);
+        }
+        ["hip_l.angle", "toe_l.x", "grf_l.x", "energy.potential"].map(|n| fmu.get(n))
+    };
+    let first = run(&mut fmu);
+    assert_eq!(
+        unsafe { body::fmi2SetFMUstate(fmu.c, saved) },
+        fmi2Status::fmi2OK
+    );
+    fmu.time = t_saved;
+    let second = run(&mut fmu);
+    assert_eq!(first, second);
+    assert_eq!(
+        unsafe { body::fmi2FreeFMUstate(fmu.c, &mut saved) },
+        fmi2Status::fmi2OK
+    );
+}
+
+#[test]
+fn model_description_names_the_interface() {
+    let xml = fmi_export::model_description::<body::BodyFmu>();
+    for name in [
+        "hip_l.torque",
+        "ankle_r.angle",
+        "knee_l.passive_torque",
+        "pelvis.vy",
+        "com.y",
+        "grf_r.x",
+        "toe_l.y",
+        "energy.potential",
+        "trunk_fixed",
+        "pelvis.y0",
+        "stops.enabled",
+        "contact.restitution",
+        "passive.knee.theta_max",
+        "foot.heel_x",
+        "solver.method",
+        "solver.step",
+    ] {
+        assert!(xml.contains(&format!("name=\"{name}\"")), "{name} missing");
+    }
+    assert!(xml.contains("stopTime=\"10"));
+    fmi_export::validate_table::<body::BodyFmu>().unwrap();
+}

@@ -1,0 +1,144 @@
+//! The constant model (MuJoCo's `mjModel`): the parameters plus every quantity the dynamics
+//! needs that does not depend on the state, computed once by [`BodyModel::new`].
+
+use crate::contact::hunt_crossley_damping;
+use serde::{Deserialize, Serialize};
+
+use crate::params::{BodyParams, ParamError};
+
+/// Number of generalised coordinates.
+pub const NQ: usize = 9;
+/// Number of actuated (and passive) leg joints.
+pub const NJ: usize = 6;
+/// Number of ground contact points (heel and toe of each foot).
+pub const NC: usize = 4;
+
+/// Index of each generalised coordinate in `q`.
+pub mod dof {
+    /// Pelvis forward position (m).
+    pub const PELVIS_X: usize = 0;
+    /// Pelvis height (m).
+    pub const PELVIS_Y: usize = 1;
+    /// Trunk pitch relative to the (non-rotating) pelvis (rad).
+    pub const BACK: usize = 2;
+    pub const HIP_L: usize = 3;
+    pub const KNEE_L: usize = 4;
+    pub const ANKLE_L: usize = 5;
+    pub const HIP_R: usize = 6;
+    pub const KNEE_R: usize = 7;
+    pub const ANKLE_R: usize = 8;
+    /// First coordinate of leg `leg` (0 left, 1 right): its hip; knee and ankle follow.
+    pub const fn leg(leg: usize) -> usize {
+        HIP_L + 3 * leg
+    }
+}
+
+/// FMU names of the six leg joints, in the order of `q[3..9]` and of the torque inputs.
+pub const JOINT_NAMES: [&str; NJ] = ["hip_l", "knee_l", "ankle_l", "hip_r", "knee_r", "ankle_r"];
+
+/// Mass-distribution constants of one leg in absolute segment angles
+/// (φ₁ thigh = hip, φ₂ shank = hip + knee, φ₃ foot = hip + knee + ankle).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct LegConstants {
+    /// Diagonal of the leg's 3×3 mass matrix: inertia of the thigh, shank and foot about their
+    /// proximal joints with all distal mass lumped at the distal joint (kg·m²).
+    pub diag: [f64; 3],
+    /// First mass moment of all mass from the thigh down about the hip, along the thigh
+    /// (`m₁d₁ + (m₂+m₃)L₁`, kg·m).
+    pub thigh_moment: f64,
+    /// Same for the shank about the knee (`m₂d₂ + m₃L₂`, kg·m).
+    pub shank_moment: f64,
+    /// Foot mass times its centre of mass in the foot frame (kg·m).
+    pub foot_moment: [f64; 2],
+    pub thigh_length: f64,
+    pub shank_length: f64,
+    /// Heel and toe in the foot frame (m).
+    pub contact_points: [[f64; 2]; 2],
+}
+
+/// Table 1 rearranged per leg joint (hip_l … ankle_r) for the vectorised passive moments:
+/// the exponents are `slope·θ + offset`, `τ = m_min·e_low − m_max·e_high − b·θ̇`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct PassiveConstants {
+    pub low_slope: [f64; NJ],
+    pub low_offset: [f64; NJ],
+    pub high_slope: [f64; NJ],
+    pub high_offset: [f64; NJ],
+    pub m_min: [f64; NJ],
+    pub m_max: [f64; NJ],
+    pub damping: [f64; NJ],
+}
+
+/// The constant model: parameters and derived constants.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BodyModel {
+    pub params: BodyParams,
+    /// Total mass (kg).
+    pub total_mass: f64,
+    /// Trunk inertia about the hip centre (kg·m²).
+    pub trunk_inertia_hip: f64,
+    /// Trunk mass times its centre-of-mass height above the hip (kg·m).
+    pub trunk_moment: f64,
+    pub leg: LegConstants,
+    pub passive: PassiveConstants,
+    /// Hunt-Crossley damping c derived from the restitution (s/m).
+    pub contact_damping: f64,
+}
+
+impl BodyModel {
+    /// Validates the parameters and derives the constants.
+    pub fn new(params: BodyParams) -> Result<BodyModel, ParamError> {
+        params.validate()?;
+        let s = &params.segments;
+        let (m1, m2, m3) = (s.thigh.mass, s.shank.mass, s.foot.mass);
+        let (l1, l2) = (s.thigh.length, s.shank.length);
+        let (d1, d2) = (s.thigh.com, s.shank.com);
+        let foot = &s.foot;
+        let leg = LegConstants {
+            diag: [
+                s.thigh.inertia + m1 * d1 * d1 + (m2 + m3) * l1 * l1,
+                s.shank.inertia + m2 * d2 * d2 + m3 * l2 * l2,
+                foot.inertia + m3 * (foot.com_x * foot.com_x + foot.com_y * foot.com_y),
+            ],
+            thigh_moment: m1 * d1 + (m2 + m3) * l1,
+            shank_moment: m2 * d2 + m3 * l2,
+            foot_moment: [m3 * foot.com_x, m3 * foot.com_y],
+            thigh_length: l1,
+            shank_length: l2,
+            contact_points: [[foot.heel_x, foot.heel_y], [foot.toe_x, foot.toe_y]],
+        };
+        let mut passive = PassiveConstants {
+            low_slope: [0.0; NJ],
+            low_offset: [0.0; NJ],
+            high_slope: [0.0; NJ],
+            high_offset: [0.0; NJ],
+            m_min: [0.0; NJ],
+            m_max: [0.0; NJ],
+            damping: [0.0; NJ],
+        };
+        for j in 0..NJ {
+            // −Pmin·(θ − θmin) and −Pmax·(θmax − θ).
+            let p = params.passive.joint(j % 3);
+            passive.low_slope[j] = -p.p_min;
+            passive.low_offset[j] = p.p_min * p.theta_min;
+            passive.high_slope[j] = p.p_max;
+            passive.high_offset[j] = -p.p_max * p.theta_max;
+            passive.m_min[j] = p.m_min;
+            passive.m_max[j] = p.m_max;
+            passive.damping[j] = p.damping;
+        }
+        let t = &s.trunk;
+        Ok(BodyModel {
+            passive,
+            total_mass: t.mass + 2.0 * (m1 + m2 + m3),
+            trunk_inertia_hip: t.inertia + t.mass * t.com_y * t.com_y,
+            trunk_moment: t.mass * t.com_y,
+            leg,
+            contact_damping: hunt_crossley_damping(
+                params.contact.restitution,
+                params.contact.reference_velocity,
+            ),
+            params,
+        })
+    }
+}

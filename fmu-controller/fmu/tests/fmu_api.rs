@@ -1,0 +1,434 @@
+//! The controller FMU driven through its exported C functions, as an FMI master would:
+//! instantiate with the GUID, set the 72 knots, initialise, then set inputs, get outputs and
+//! step. The expected values come from the plain-Rust core, which must agree bit for bit.
+
+use std::ffi::CString;
+use std::ptr;
+
+use controller::{
+    fmi2DoStep, fmi2EnterInitializationMode, fmi2ExitInitializationMode, fmi2FreeFMUstate,
+    fmi2FreeInstance, fmi2GetFMUstate, fmi2GetReal, fmi2Instantiate, fmi2SetFMUstate,
+    fmi2SetInteger, fmi2SetReal, fmi2SetupExperiment, ControllerFmu,
+};
+use fmi_export::types::fmi2Status::{fmi2Error, fmi2OK};
+use fmi_export::types::*;
+use fmi_export::{Accessor, FmuModel};
+use fmu_controller::cpg::Leg;
+use fmu_controller::params::{self, ControllerParams, PARAMETER_COUNT};
+use fmu_controller::{Controller, ControllerConfig, JOINT_NAMES};
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// Value reference of a Real variable: its index among the Real variables of the table.
+fn real_vr(name: &str) -> u32 {
+    let reals = ControllerFmu::variables()
+        .iter()
+        .filter(|v| matches!(v.accessor, Accessor::Real(_)));
+    let index = reals
+        .enumerate()
+        .find(|(_, v)| v.name == name)
+        .map(|(i, _)| i);
+    u32::try_from(index.unwrap_or_else(|| panic!("no Real variable {name}"))).unwrap()
+}
+
+fn integer_vr(name: &str) -> u32 {
+    let integers = ControllerFmu::variables()
+        .iter()
+        .filter(|v| matches!(v.accessor, Accessor::Integer(_)));
+    let index = integers
+        .enumerate()
+        .find(|(_, v)| v.name == name)
+        .map(|(i, _)| i);
+    u32::try_from(index.unwrap_or_else(|| panic!("no Integer variable {name}"))).unwrap()
+}
+
+fn per_joint(suffix: &str) -> Vec<u32> {
+    JOINT_NAMES
+        .iter()
+        .map(|joint| real_vr(&format!("{joint}.{suffix}")))
+        .collect()
+}
+
+/// One instance, freed on drop.
+struct Fmu {
+    c: fmi2Component,
+}
+
+impl Fmu {
+    fn new() -> Fmu {
+        let name = CString::new("controller-test").unwrap();
+        let guid = CString::new(fmi_export::guid::<ControllerFmu>()).unwrap();
+        let functions = fmi2CallbackFunctions {
+            logger: None,
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: ptr::null_mut(),
+        };
+        let c = unsafe {
+            fmi2Instantiate(
+                name.as_ptr(),
+                fmi2Type::fmi2CoSimulation,
+                guid.as_ptr(),
+                ptr::null(),
+                &functions,
+                fmi2False,
+                fmi2False,
+            )
+        };
+        assert!(!c.is_null(), "fmi2Instantiate refused the controller");
+        let fmu = Fmu { c };
+        unsafe {
+            assert_eq!(
+                fmi2SetupExperiment(fmu.c, fmi2False, 0.0, 0.0, fmi2False, 0.0),
+                fmi2OK
+            );
+            assert_eq!(fmi2EnterInitializationMode(fmu.c), fmi2OK);
+        }
+        fmu
+    }
+
+    fn set(&self, vrs: &[u32], values: &[f64]) -> fmi2Status {
+        assert_eq!(vrs.len(), values.len());
+        unsafe { fmi2SetReal(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }
+    }
+
+    fn get(&self, vrs: &[u32]) -> Vec<f64> {
+        let mut values = vec![f64::NAN; vrs.len()];
+        assert_eq!(
+            unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) },
+            fmi2OK
+        );
+        values
+    }
+
+    fn exit_initialization(&self) -> fmi2Status {
+        unsafe { fmi2ExitInitializationMode(self.c) }
+    }
+
+    fn step(&self, t: f64, h: f64) {
+        assert_eq!(unsafe { fmi2DoStep(self.c, t, h, fmi2True) }, fmi2OK);
+    }
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        unsafe { fmi2FreeInstance(self.c) };
+    }
+}
+
+fn random_params(rng: &mut ChaCha8Rng) -> ControllerParams {
+    let flat: Vec<f64> = params::bounds()
+        .iter()
+        .map(|&(lo, hi)| rng.random_range(lo..=hi))
+        .collect();
+    ControllerParams::from_flat(&flat).unwrap()
+}
+
+fn knot_vrs() -> Vec<u32> {
+    params::names().iter().map(|name| real_vr(name)).collect()
+}
+
+/// Plausible joint states around a walking pattern, different per step and joint.
+fn inputs(n: usize) -> ([f64; 6], [f64; 6]) {
+    let t = n as f64 * 1e-3;
+    (
+        std::array::from_fn(|j| 0.3 * (5.0 * t + j as f64).sin() - 0.2),
+        std::array::from_fn(|j| 1.5 * (7.0 * t + 2.0 * j as f64).cos()),
+    )
+}
+
+#[test]
+fn stepping_through_the_c_api_matches_the_core_controller() {
+    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    let params = random_params(&mut rng);
+    let fmu = Fmu::new();
+    assert_eq!(fmu.set(&knot_vrs(), params.as_flat()), fmi2OK);
+    assert_eq!(
+        fmu.set(
+            &[real_vr("cpg.phase_l0"), real_vr("cpg.phase_r0")],
+            &[1.0, 2.0]
+        ),
+        fmi2OK
+    );
+    assert_eq!(fmu.exit_initialization(), fmi2OK);
+
+    let mut config = ControllerConfig {
+        params,
+        ..ControllerConfig::default()
+    };
+    config.cpg.phase_l0 = 1.0;
+    config.cpg.phase_r0 = 2.0;
+    let mut core = Controller::new(&config).unwrap();
+
+    let (angle, velocity, torque) = (
+        per_joint("angle"),
+        per_joint("velocity"),
+        per_joint("torque"),
+    );
+    let (theta_ref, theta_ref_rate) = (per_joint("theta_ref"), per_joint("theta_ref_rate"));
+    let (stiffness, damping) = (per_joint("stiffness"), per_joint("damping"));
+    let phases = [real_vr("phase_l"), real_vr("phase_r")];
+    let h = 1e-3;
+    for n in 0..2000 {
+        let (angles, velocities) = inputs(n);
+        assert_eq!(fmu.set(&angle, &angles), fmi2OK);
+        assert_eq!(fmu.set(&velocity, &velocities), fmi2OK);
+        let torques = fmu.get(&torque);
+        assert_eq!(
+            torques,
+            core.torques(&angles, &velocities).to_vec(),
+            "step {n}"
+        );
+        // The impedance law, from the FMU's own outputs.
+        let (r, rr, k, b) = (
+            fmu.get(&theta_ref),
+            fmu.get(&theta_ref_rate),
+            fmu.get(&stiffness),
+            fmu.get(&damping),
+        );
+        for j in 0..6 {
+            let expected = -(k[j] * (angles[j] - r[j]) + b[j] * (velocities[j] - rr[j]));
+            assert_eq!(torques[j], expected);
+            assert!(k[j] >= 0.0 && b[j] >= 0.0);
+        }
+        assert_eq!(
+            fmu.get(&phases),
+            vec![core.phase(Leg::Left), core.phase(Leg::Right)]
+        );
+        fmu.step(n as f64 * h, h);
+        core.step(h);
+    }
+}
+
+#[test]
+fn torques_respond_to_inputs_without_a_step() {
+    let fmu = Fmu::new();
+    assert_eq!(fmu.exit_initialization(), fmi2OK);
+    let knee = real_vr("knee_l.angle");
+    let knee_torque = real_vr("knee_l.torque");
+    let stiffness = fmu.get(&[real_vr("knee_l.stiffness")])[0];
+    assert_eq!(fmu.set(&[knee], &[0.0]), fmi2OK);
+    let at_zero = fmu.get(&[knee_torque])[0];
+    assert_eq!(fmu.set(&[knee], &[-0.5]), fmi2OK);
+    let bent = fmu.get(&[knee_torque])[0];
+    // Direct feedthrough: τ changes by k·0.5 at once (bending the knee is resisted).
+    assert!(
+        (bent - at_zero - 0.5 * stiffness).abs() < 1e-12,
+        "{at_zero} → {bent}, k = {stiffness}"
+    );
+    // The standing start: k = knee.stiffness0 = 100 N·m/rad.
+    assert_eq!(stiffness, 100.0);
+}
+
+#[test]
+fn outputs_start_at_the_standing_values_and_move_continuously() {
+    let fmu = Fmu::new();
+    let theta0 = [
+        real_vr("hip.theta_ref0"),
+        real_vr("knee.theta_ref0"),
+        real_vr("ankle.theta_ref0"),
+    ];
+    assert_eq!(fmu.set(&theta0, &[0.1, -0.2, 0.05]), fmi2OK);
+    assert_eq!(fmu.set(&[real_vr("ankle.damping0")], &[7.0]), fmi2OK);
+    assert_eq!(fmu.exit_initialization(), fmi2OK);
+    let theta_ref = per_joint("theta_ref");
+    assert_eq!(fmu.get(&theta_ref), vec![0.1, -0.2, 0.05, 0.1, -0.2, 0.05]);
+    assert_eq!(
+        fmu.get(&[real_vr("ankle_l.damping"), real_vr("ankle_r.damping")]),
+        vec![7.0, 7.0]
+    );
+    let mut previous = fmu.get(&theta_ref);
+    let h = 1e-3;
+    for n in 0..3000 {
+        fmu.step(n as f64 * h, h);
+        let now = fmu.get(&theta_ref);
+        // |θ̇_ref| stays well below 20 rad/s for the default curves: no jumps.
+        for j in 0..6 {
+            assert!(
+                (now[j] - previous[j]).abs() < 20.0 * h,
+                "step {n} joint {j}: {} → {}",
+                previous[j],
+                now[j]
+            );
+        }
+        previous = now;
+    }
+}
+
+#[test]
+fn random_parameter_sets_never_give_negative_gains() {
+    let mut rng = ChaCha8Rng::seed_from_u64(2024);
+    let gains = [per_joint("stiffness"), per_joint("damping")].concat();
+    for _ in 0..6 {
+        let fmu = Fmu::new();
+        assert_eq!(
+            fmu.set(&knot_vrs(), random_params(&mut rng).as_flat()),
+            fmi2OK
+        );
+        let standing = [
+            real_vr("hip.stiffness0"),
+            real_vr("knee.damping0"),
+            real_vr("cpg.convergence"),
+        ];
+        assert_eq!(
+            fmu.set(
+                &standing,
+                &[
+                    rng.random_range(0.0..400.0),
+                    rng.random_range(0.0..40.0),
+                    rng.random_range(0.5..20.0)
+                ]
+            ),
+            fmi2OK
+        );
+        assert_eq!(fmu.exit_initialization(), fmi2OK);
+        let h = 1e-3;
+        for n in 0..3000 {
+            fmu.step(n as f64 * h, h);
+            assert!(
+                fmu.get(&gains).iter().all(|&g| g >= 0.0),
+                "negative gain at step {n}"
+            );
+        }
+    }
+}
+
+#[test]
+fn phases_lock_half_a_cycle_apart() {
+    let fmu = Fmu::new();
+    assert_eq!(
+        fmu.set(
+            &[
+                real_vr("cpg.phase_l0"),
+                real_vr("cpg.phase_r0"),
+                real_vr("cpg.coupling")
+            ],
+            &[0.3, 0.6, 2.0]
+        ),
+        fmi2OK
+    );
+    assert_eq!(fmu.exit_initialization(), fmi2OK);
+    let h = 1e-3;
+    for n in 0..5000 {
+        fmu.step(n as f64 * h, h);
+    }
+    let phases = fmu.get(&[real_vr("phase_l"), real_vr("phase_r")]);
+    let difference = (phases[1] - phases[0]).rem_euclid(std::f64::consts::TAU);
+    assert!(
+        (difference - std::f64::consts::PI).abs() < 1e-6,
+        "{phases:?}"
+    );
+}
+
+#[test]
+fn rk4_solver_agrees_with_the_exact_flow() {
+    let run = |method: i32| {
+        let fmu = Fmu::new();
+        let vr = integer_vr("solver.method");
+        assert_eq!(unsafe { fmi2SetInteger(fmu.c, &vr, 1, &method) }, fmi2OK);
+        assert_eq!(fmu.exit_initialization(), fmi2OK);
+        let h = 2e-3;
+        for n in 0..1000 {
+            fmu.step(n as f64 * h, h);
+        }
+        fmu.get(&[per_joint("theta_ref"), per_joint("stiffness")].concat())
+    };
+    let (exact, rk4) = (run(controller::SOLVER_EXACT), run(controller::SOLVER_RK4));
+    for (a, b) in exact.iter().zip(&rk4) {
+        assert!((a - b).abs() < 1e-6 * (1.0 + a.abs()), "{a} vs {b}");
+    }
+}
+
+#[test]
+fn invalid_parameters_are_refused() {
+    // Out of the FMI range: refused by fmi2SetReal.
+    let fmu = Fmu::new();
+    assert_eq!(
+        fmu.set(&[real_vr("knee.stiffness.value[2]")], &[-1.0]),
+        fmi2Error
+    );
+    drop(fmu);
+    // Within each range but together unstable for RK4: refused at initialisation.
+    let fmu = Fmu::new();
+    let vr = integer_vr("solver.method");
+    assert_eq!(
+        unsafe { fmi2SetInteger(fmu.c, &vr, 1, &controller::SOLVER_RK4) },
+        fmi2OK
+    );
+    assert_eq!(
+        fmu.set(
+            &[real_vr("solver.step"), real_vr("cpg.convergence")],
+            &[0.5, 100.0]
+        ),
+        fmi2OK
+    );
+    assert_eq!(fmu.exit_initialization(), fmi2Error);
+}
+
+#[test]
+fn fmu_state_round_trip_repeats_a_step_exactly() {
+    let fmu = Fmu::new();
+    assert_eq!(fmu.exit_initialization(), fmi2OK);
+    let h = 1e-3;
+    for n in 0..100 {
+        fmu.step(n as f64 * h, h);
+    }
+    let mut state: fmi2FMUstate = ptr::null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(fmu.c, &mut state) }, fmi2OK);
+    let outputs = [
+        per_joint("theta_ref"),
+        per_joint("stiffness"),
+        vec![real_vr("phase_l")],
+    ]
+    .concat();
+    fmu.step(0.1, 0.05);
+    let first = fmu.get(&outputs);
+    assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, state) }, fmi2OK);
+    fmu.step(0.1, 0.05);
+    assert_eq!(fmu.get(&outputs), first);
+    assert_eq!(unsafe { fmi2FreeFMUstate(fmu.c, &mut state) }, fmi2OK);
+}
+
+#[test]
+fn model_description_lists_the_interface() {
+    fmi_export::validate_table::<ControllerFmu>().unwrap();
+    let xml = fmi_export::model_description::<ControllerFmu>();
+    assert_eq!(params::names().len(), PARAMETER_COUNT);
+    for name in params::names() {
+        assert!(xml.contains(&format!("name=\"{name}\"")), "{name}");
+    }
+    for joint in JOINT_NAMES {
+        for suffix in [
+            "angle",
+            "velocity",
+            "torque",
+            "theta_ref",
+            "theta_ref_rate",
+            "stiffness",
+            "damping",
+        ] {
+            assert!(
+                xml.contains(&format!("name=\"{joint}.{suffix}\"")),
+                "{joint}.{suffix}"
+            );
+        }
+    }
+    for name in [
+        "phase_l",
+        "phase_r",
+        "cpg.frequency",
+        "cpg.coupling",
+        "cpg.convergence",
+        "cpg.phase_l0",
+        "cpg.phase_r0",
+        "knee.theta_ref0",
+        "ankle.stiffness0",
+        "hip.damping0",
+        "solver.step",
+        "solver.method",
+    ] {
+        assert!(xml.contains(&format!("name=\"{name}\"")), "{name}");
+    }
+    assert!(xml.contains("modelIdentifier=\"controller\""));
+}

@@ -1,0 +1,677 @@
+//! Open-loop central pattern generator (SPEC 3.3, the report's Eq. 6-7).
+//!
+//! Two phase oscillators, one per leg, coupled so that their phase difference locks at π:
+//!
+//! ```text
+//! φ̇_L = ω + K·sin(φ_R − φ_L − π),   φ̇_R = ω + K·sin(φ_L − φ_R + π),   ω = 2π·f
+//! ```
+//!
+//! Each leg drives the same set of periodic curves (the right leg half a cycle later, by the
+//! locking). Every curve value reaches its joint through the first-order filter of Eq. 6,
+//!
+//! ```text
+//! ẏ = c·(curve(φ) − y) + curve′(φ)·φ̇
+//! ```
+//!
+//! which starts `y` from its standing value and lets it converge on the curve.
+//!
+//! # Closed-form flow
+//!
+//! Both equations can be solved exactly, which is the default integrator
+//! ([`Integrator::ExactFlow`]): exact for any step, with no step-size parameter to get wrong.
+//!
+//! * The sum `σ = φ_L + φ_R` obeys `σ̇ = 2ω`; the difference `ψ = φ_R − φ_L` obeys
+//!   `ψ̇ = 2K·sin ψ`, whose solution is `tan(ψ(t)/2) = tan(ψ(0)/2)·e^{2Kt}`: for `K > 0`,
+//!   `ψ = π` attracts every start except the unstable in-phase state `ψ = 0`.
+//! * The filter error `e = y − curve(φ)` obeys `ė = −c·e`, so
+//!   `y(t) = curve(φ(t)) + (y(0) − curve(φ(0)))·e^{−ct}`: the signal is the curve plus a
+//!   decaying offset, whatever the curve's steepness.
+//!
+//! [`Integrator::Rk4`] integrates the same equations with the classical fourth-order
+//! Runge-Kutta method at a fixed internal step, sub-stepping each communication step; it is
+//! kept as the literal reading of the report and as a cross-check of the closed form.
+//!
+//! # Non-negativity of filtered gains
+//!
+//! The closed form shows that the filter does *not* preserve the sign of its inputs on its
+//! own: with `y(0) = 0` and a curve that starts at 400 and falls to 0, the offset `−400·e^{−ct}`
+//! drives `y` below zero. Callers that need `k, b ≥ 0` must clamp (the controller does).
+
+use serde::{Deserialize, Serialize};
+use std::f64::consts::{PI, TAU};
+
+use crate::pchip::{wrap_phase, PeriodicPchip};
+
+/// One of the two legs. `Left` is index 0, `Right` index 1 in every per-leg array.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum Leg {
+    Left,
+    Right,
+}
+
+impl Leg {
+    pub const ALL: [Leg; 2] = [Leg::Left, Leg::Right];
+
+    /// Index into per-leg arrays.
+    pub const fn index(self) -> usize {
+        match self {
+            Leg::Left => 0,
+            Leg::Right => 1,
+        }
+    }
+
+    /// The suffix used in variable names (`l`, `r`).
+    pub const fn suffix(self) -> &'static str {
+        match self {
+            Leg::Left => "l",
+            Leg::Right => "r",
+        }
+    }
+}
+
+/// How [`Cpg::step`] advances the state.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub enum Integrator {
+    /// The closed-form solution (see the module documentation); exact for any step.
+    #[default]
+    ExactFlow,
+    /// Classical RK4 with internal steps of at most `max_step` seconds.
+    Rk4 { max_step: f64 },
+}
+
+/// The two coupled leg oscillators.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct PhaseOscillators {
+    /// Intrinsic gait frequency f (Hz); ω = 2π·f.
+    pub frequency_hz: f64,
+    /// Coupling gain K (rad/s); K > 0 locks the legs in anti-phase, at rate 2K.
+    pub coupling: f64,
+}
+
+impl PhaseOscillators {
+    /// Intrinsic angular frequency ω (rad/s).
+    pub fn angular_frequency(&self) -> f64 {
+        TAU * self.frequency_hz
+    }
+
+    /// Phase rates `[φ̇_L, φ̇_R]` (rad/s) at phases `[φ_L, φ_R]`.
+    #[inline]
+    pub fn rates(&self, phases: [f64; 2]) -> [f64; 2] {
+        let omega = self.angular_frequency();
+        let [left, right] = phases;
+        [
+            omega + self.coupling * (right - left - PI).sin(),
+            omega + self.coupling * (left - right + PI).sin(),
+        ]
+    }
+
+    /// Exact phases after `dt` seconds from `phases` (not wrapped). Needs `coupling ≥ 0`.
+    pub fn advance_exact(&self, phases: [f64; 2], dt: f64) -> [f64; 2] {
+        let [left, right] = phases;
+        let difference = wrap_phase(right - left, TAU);
+        // ψ/2 ∈ [0, π): tan(ψ/2) grows by e^{2K·dt}. Written with the decaying factor so that
+        // it underflows to 0 (ψ → π) rather than overflowing; ψ = 0 stays 0.
+        let half = 0.5 * difference;
+        let new_half = half
+            .sin()
+            .atan2(half.cos() * (-2.0 * self.coupling * dt).exp());
+        let change = 2.0 * new_half - difference;
+        let drift = self.angular_frequency() * dt;
+        [left + drift - 0.5 * change, right + drift + 0.5 * change]
+    }
+}
+
+/// Why a CPG could not be built.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum CpgError {
+    #[error("the number of initial signal values ({initial}) differs from the number of curves ({curves})")]
+    SignalCount { curves: usize, initial: usize },
+    #[error("{name} = {value} is invalid: {reason}")]
+    InvalidSetting {
+        name: &'static str,
+        value: f64,
+        reason: &'static str,
+    },
+}
+
+/// The oscillators, the shared curves and each leg's filtered signals.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Cpg {
+    oscillators: PhaseOscillators,
+    /// Filter convergence factor c (1/s).
+    convergence: f64,
+    integrator: Integrator,
+    /// Curves of the phase, shared by both legs.
+    curves: Vec<PeriodicPchip>,
+    /// `[φ_L, φ_R]`, wrapped into `[0, 2π)` after every step.
+    phases: [f64; 2],
+    /// Filtered signal `y` of each curve, per leg.
+    signals: [Vec<f64>; 2],
+    /// Each curve's value and phase derivative at each leg's present phase: evaluated once
+    /// per step, then shared by the outputs and the next exact step.
+    curves_now: [Vec<(f64, f64)>; 2],
+}
+
+/// Scratch state of one RK4 evaluation: phases and per-leg signals.
+#[derive(Clone)]
+struct Rk4State {
+    phases: [f64; 2],
+    signals: [Vec<f64>; 2],
+}
+
+impl Cpg {
+    /// A CPG at its initial state: phases `initial_phases` (rad, any real) and every signal at
+    /// `initial_signals` (one value per curve, the same for both legs: the standing posture).
+    pub fn new(
+        oscillators: PhaseOscillators,
+        convergence: f64,
+        integrator: Integrator,
+        curves: Vec<PeriodicPchip>,
+        initial_phases: [f64; 2],
+        initial_signals: &[f64],
+    ) -> Result<Self, CpgError> {
+        let check = |name: &'static str, value: f64, ok: bool, reason: &'static str| {
+            if ok {
+                Ok(())
+            } else {
+                Err(CpgError::InvalidSetting {
+                    name,
+                    value,
+                    reason,
+                })
+            }
+        };
+        let f = oscillators.frequency_hz;
+        check("frequency", f, f.is_finite(), "must be finite")?;
+        let k = oscillators.coupling;
+        check(
+            "coupling",
+            k,
+            k.is_finite() && k >= 0.0,
+            "must be finite and ≥ 0 (anti-phase locking)",
+        )?;
+        check(
+            "convergence",
+            convergence,
+            convergence.is_finite() && convergence >= 0.0,
+            "must be finite and ≥ 0",
+        )?;
+        if let Integrator::Rk4 { max_step } = integrator {
+            check(
+                "max_step",
+                max_step,
+                max_step.is_finite() && max_step > 0.0,
+                "must be finite and > 0",
+            )?;
+        }
+        for (name, phase) in [
+            ("phase_l0", initial_phases[0]),
+            ("phase_r0", initial_phases[1]),
+        ] {
+            check(name, phase, phase.is_finite(), "must be finite")?;
+        }
+        if let Some(&bad) = initial_signals.iter().find(|v| !v.is_finite()) {
+            return Err(CpgError::InvalidSetting {
+                name: "initial signal",
+                value: bad,
+                reason: "must be finite",
+            });
+        }
+        if initial_signals.len() != curves.len() {
+            return Err(CpgError::SignalCount {
+                curves: curves.len(),
+                initial: initial_signals.len(),
+            });
+        }
+        let n = curves.len();
+        let mut cpg = Self {
+            oscillators,
+            convergence,
+            integrator,
+            curves,
+            phases: initial_phases.map(|p| wrap_phase(p, TAU)),
+            signals: [initial_signals.to_vec(), initial_signals.to_vec()],
+            curves_now: [vec![(0.0, 0.0); n], vec![(0.0, 0.0); n]],
+        };
+        cpg.evaluate_curves();
+        Ok(cpg)
+    }
+
+    /// Refreshes [`Self::curves_now`] at the present phases.
+    fn evaluate_curves(&mut self) {
+        for leg in 0..2 {
+            let phase = self.phases[leg];
+            for (now, curve) in self.curves_now[leg].iter_mut().zip(&self.curves) {
+                *now = curve.value_and_derivative(phase);
+            }
+        }
+    }
+
+    /// Number of curves each leg follows.
+    pub fn curve_count(&self) -> usize {
+        self.curves.len()
+    }
+
+    /// The shared curve `index`.
+    pub fn curve(&self, index: usize) -> &PeriodicPchip {
+        &self.curves[index]
+    }
+
+    /// Phase of `leg` in `[0, 2π)` (rad).
+    pub fn phase(&self, leg: Leg) -> f64 {
+        self.phases[leg.index()]
+    }
+
+    /// Both phases `[φ_L, φ_R]` (rad).
+    pub fn phases(&self) -> [f64; 2] {
+        self.phases
+    }
+
+    /// Phase rates `[φ̇_L, φ̇_R]` (rad/s) now.
+    pub fn phase_rates(&self) -> [f64; 2] {
+        self.oscillators.rates(self.phases)
+    }
+
+    /// Filtered signal `y` of curve `index` for `leg` now.
+    pub fn signal(&self, leg: Leg, index: usize) -> f64 {
+        self.signals[leg.index()][index]
+    }
+
+    /// Signal `y` and its rate `ẏ` (the right-hand side of Eq. 6) of curve `index` for `leg`.
+    pub fn signal_and_rate(&self, leg: Leg, index: usize) -> (f64, f64) {
+        self.signal_and_rate_at(leg, index, self.phase_rates()[leg.index()])
+    }
+
+    /// As [`Self::signal_and_rate`] with the leg's phase rate (rad/s) already at hand.
+    #[inline]
+    pub fn signal_and_rate_at(&self, leg: Leg, index: usize, phase_rate: f64) -> (f64, f64) {
+        let y = self.signals[leg.index()][index];
+        let (target, slope) = self.curves_now[leg.index()][index];
+        (y, self.convergence * (target - y) + slope * phase_rate)
+    }
+
+    /// Advances phases and signals by `dt` seconds (`dt ≥ 0`; any size: RK4 sub-steps).
+    pub fn step(&mut self, dt: f64) {
+        if dt <= 0.0 {
+            return;
+        }
+        match self.integrator {
+            Integrator::ExactFlow => self.step_exact(dt),
+            Integrator::Rk4 { max_step } => {
+                // The small relative slack keeps e.g. 1e-3 / 1e-4 from becoming 11 sub-steps.
+                let count = ((dt / max_step) * (1.0 - 1e-12)).ceil().max(1.0);
+                let sub_step = dt / count;
+                let n = self.curves.len();
+                let scratch = Rk4State {
+                    phases: [0.0; 2],
+                    signals: [vec![0.0; n], vec![0.0; n]],
+                };
+                let mut work = [
+                    scratch.clone(),
+                    scratch.clone(),
+                    scratch.clone(),
+                    scratch.clone(),
+                    scratch,
+                ];
+                for _ in 0..count as u64 {
+                    self.step_rk4(sub_step, &mut work);
+                }
+                self.phases = self.phases.map(|p| wrap_phase(p, TAU));
+                self.evaluate_curves();
+            }
+        }
+    }
+
+    /// The closed-form flow: phases exactly, then `y ← curve(φ') + (y − curve(φ))·e^{−c·dt}`.
+    fn step_exact(&mut self, dt: f64) {
+        let new = self
+            .oscillators
+            .advance_exact(self.phases, dt)
+            .map(|p| wrap_phase(p, TAU));
+        let decay = (-self.convergence * dt).exp();
+        for (leg, &phase) in new.iter().enumerate() {
+            let signals = self.signals[leg].iter_mut();
+            for ((y, now), curve) in signals
+                .zip(self.curves_now[leg].iter_mut())
+                .zip(&self.curves)
+            {
+                let offset = *y - now.0;
+                *now = curve.value_and_derivative(phase);
+                *y = now.0 + offset * decay;
+            }
+        }
+        self.phases = new;
+    }
+
+    /// Right-hand side of the joint ODE at `state` into `rate`.
+    fn rk4_rate(&self, state: &Rk4State, rate: &mut Rk4State) {
+        rate.phases = self.oscillators.rates(state.phases);
+        for leg in 0..2 {
+            let (phase, phase_rate) = (state.phases[leg], rate.phases[leg]);
+            for ((out, &y), curve) in rate.signals[leg]
+                .iter_mut()
+                .zip(&state.signals[leg])
+                .zip(&self.curves)
+            {
+                let (target, slope) = curve.value_and_derivative(phase);
+                *out = self.convergence * (target - y) + slope * phase_rate;
+            }
+        }
+    }
+
+    /// One classical RK4 step of the joint ODE (φ_L, φ_R, y_L…, y_R…); `work` is scratch
+    /// space: the stage point and the four stage rates.
+    fn step_rk4(&mut self, dt: f64, work: &mut [Rk4State; 5]) {
+        let [point, k1, k2, k3, k4] = work;
+        let base = Rk4State {
+            phases: self.phases,
+            signals: std::mem::take(&mut self.signals),
+        };
+        let stage = |point: &mut Rk4State, rate: &Rk4State, scale: f64| {
+            for leg in 0..2 {
+                point.phases[leg] = base.phases[leg] + scale * rate.phases[leg];
+                for ((p, &y), &r) in point.signals[leg]
+                    .iter_mut()
+                    .zip(&base.signals[leg])
+                    .zip(&rate.signals[leg])
+                {
+                    *p = y + scale * r;
+                }
+            }
+        };
+        self.rk4_rate(&base, k1);
+        stage(point, k1, 0.5 * dt);
+        self.rk4_rate(point, k2);
+        stage(point, k2, 0.5 * dt);
+        self.rk4_rate(point, k3);
+        stage(point, k3, dt);
+        self.rk4_rate(point, k4);
+        let sixth = dt / 6.0;
+        let mut signals = base.signals;
+        for (leg, leg_signals) in signals.iter_mut().enumerate() {
+            self.phases[leg] = base.phases[leg]
+                + sixth
+                    * (k1.phases[leg]
+                        + 2.0 * k2.phases[leg]
+                        + 2.0 * k3.phases[leg]
+                        + k4.phases[leg]);
+            for (i, y) in leg_signals.iter_mut().enumerate() {
+                *y += sixth
+                    * (k1.signals[leg][i]
+                        + 2.0 * k2.signals[leg][i]
+                        + 2.0 * k3.signals[leg][i]
+                        + k4.signals[leg][i]);
+            }
+        }
+        self.signals = signals;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn test_curves() -> Vec<PeriodicPchip> {
+        let knots = [
+            vec![(0.3, 0.2), (1.8, -0.4), (3.5, 0.6), (5.0, 0.1)],
+            vec![(0.0, 300.0), (0.4, 0.0), (3.0, 50.0), (4.0, 120.0)],
+            vec![(1.0, 2.0), (2.0, 40.0), (2.001, 0.0), (6.0, 10.0)],
+        ];
+        knots
+            .iter()
+            .map(|k| PeriodicPchip::new(k, TAU, 1e-3))
+            .collect::<Result<_, _>>()
+            .unwrap()
+    }
+
+    fn cpg(integrator: Integrator, phases: [f64; 2]) -> Cpg {
+        let oscillators = PhaseOscillators {
+            frequency_hz: 1.0,
+            coupling: 1.5,
+        };
+        Cpg::new(
+            oscillators,
+            3.0,
+            integrator,
+            test_curves(),
+            phases,
+            &[0.0, 100.0, 5.0],
+        )
+        .unwrap()
+    }
+
+    /// Phase difference φ_R − φ_L wrapped into (−π, π] distance from π.
+    fn locking_error(phases: [f64; 2]) -> f64 {
+        (wrap_phase(phases[1] - phases[0], TAU) - PI).abs()
+    }
+
+    #[test]
+    fn phases_lock_in_anti_phase_from_arbitrary_starts() {
+        // Includes starts near the unstable in-phase state and either side of it.
+        for start in [
+            [0.0, 0.01],
+            [0.0, -0.01],
+            [1.0, 5.0],
+            [6.0, 0.5],
+            [2.0, 2.0 + PI],
+            [3.0, 0.2],
+            [0.0, 3.2],
+        ] {
+            for integrator in [Integrator::ExactFlow, Integrator::Rk4 { max_step: 1e-3 }] {
+                let mut cpg = cpg(integrator, start);
+                for _ in 0..8000 {
+                    cpg.step(1e-3);
+                }
+                assert!(
+                    locking_error(cpg.phases()) < 1e-6,
+                    "{start:?} {integrator:?} → {:?}",
+                    cpg.phases()
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn in_phase_start_is_an_unstable_equilibrium() {
+        let mut cpg = cpg(Integrator::ExactFlow, [1.0, 1.0]);
+        cpg.step(5.0);
+        assert!((wrap_phase(cpg.phase(Leg::Right) - cpg.phase(Leg::Left), TAU)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn mean_phase_advances_at_the_intrinsic_frequency() {
+        let mut cpg = cpg(Integrator::ExactFlow, [0.5, 1.0]);
+        let dt = 0.37;
+        let [l0, r0] = cpg.phases();
+        cpg.step(dt);
+        let [l1, r1] = cpg.phases();
+        let mean_advance = wrap_phase(0.5 * ((l1 - l0) + (r1 - r0)), PI);
+        assert!(
+            (mean_advance - wrap_phase(TAU * dt, PI)).abs() < 1e-12,
+            "{mean_advance}"
+        );
+    }
+
+    #[test]
+    fn exact_flow_matches_fine_rk4_for_any_communication_step() {
+        let start = [0.4, 1.1];
+        let mut reference = cpg(Integrator::Rk4 { max_step: 1e-5 }, start);
+        for _ in 0..2000 {
+            reference.step(1e-3);
+        }
+        // Large and odd steps too: the exact flow does not care about the step size.
+        for dt in [1e-3f64, 0.0125, 0.25, 2.0] {
+            let mut exact = cpg(Integrator::ExactFlow, start);
+            let steps = (2.0 / dt).round() as usize;
+            for _ in 0..steps {
+                exact.step(dt);
+            }
+            for leg in Leg::ALL {
+                let phase_error =
+                    wrap_phase(exact.phase(leg) - reference.phase(leg) + PI, TAU) - PI;
+                assert!(
+                    phase_error.abs() < 1e-9,
+                    "dt {dt}: phase error {phase_error}"
+                );
+                for i in 0..3 {
+                    let (a, b) = (exact.signal(leg, i), reference.signal(leg, i));
+                    assert!(
+                        (a - b).abs() < 1e-6 * (1.0 + b.abs()),
+                        "dt {dt} leg {leg:?} curve {i}: {a} vs {b}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn rk4_sub_steps_any_communication_step() {
+        let start = [0.4, 1.1];
+        let mut coarse = cpg(Integrator::Rk4 { max_step: 1e-4 }, start);
+        coarse.step(0.5);
+        let mut fine = cpg(Integrator::Rk4 { max_step: 1e-4 }, start);
+        for _ in 0..5000 {
+            fine.step(1e-4);
+        }
+        for i in 0..3 {
+            assert!((coarse.signal(Leg::Left, i) - fine.signal(Leg::Left, i)).abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn signals_start_at_the_standing_values_and_leave_them_smoothly() {
+        let standing = [0.0, 100.0, 5.0];
+        for integrator in [Integrator::ExactFlow, Integrator::Rk4 { max_step: 1e-4 }] {
+            let start = cpg(integrator, [0.0, PI]);
+            for leg in Leg::ALL {
+                for (i, &y0) in standing.iter().enumerate() {
+                    assert_eq!(start.signal(leg, i), y0);
+                }
+            }
+            // No jump: (y(dt) − y(0))/dt tends to the Eq. 6 rate at the start as dt → 0.
+            for leg in Leg::ALL {
+                for (i, &y0) in standing.iter().enumerate() {
+                    let (_, rate0) = start.signal_and_rate(leg, i);
+                    for dt in [1e-6, 1e-7] {
+                        let mut moved = start.clone();
+                        moved.step(dt);
+                        let slope = (moved.signal(leg, i) - y0) / dt;
+                        assert!(
+                            (slope - rate0).abs() < 1e-3 * (1.0 + rate0.abs()),
+                            "{integrator:?} {leg:?} {i}: {slope} vs {rate0}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn filter_follows_the_closed_form_offset_decay() {
+        let mut cpg = cpg(Integrator::ExactFlow, [0.0, PI]);
+        let offset0: Vec<f64> = (0..3)
+            .map(|i| cpg.signal(Leg::Left, i) - cpg.curve(i).value(0.0))
+            .collect();
+        let t = 0.8;
+        cpg.step(t);
+        for (i, e0) in offset0.into_iter().enumerate() {
+            let expected = cpg.curve(i).value(cpg.phase(Leg::Left)) + e0 * (-3.0 * t).exp();
+            assert!((cpg.signal(Leg::Left, i) - expected).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn filter_alone_can_go_negative_from_non_negative_inputs() {
+        // Why the controller clamps k and b: the curve starts at 300 (phase 0) and falls to 0
+        // at phase 0.4 while y(0) = 0, so y ≈ curve − 300·e^{−ct} < 0 shortly after the start.
+        let oscillators = PhaseOscillators {
+            frequency_hz: 1.0,
+            coupling: 1.5,
+        };
+        let mut cpg = Cpg::new(
+            oscillators,
+            3.0,
+            Integrator::ExactFlow,
+            test_curves(),
+            [0.0, PI],
+            &[0.0; 3],
+        )
+        .unwrap();
+        assert!(cpg.curve(1).value_range().0 >= 0.0);
+        let mut minimum = f64::INFINITY;
+        for _ in 0..200 {
+            cpg.step(1e-3);
+            minimum = minimum.min(cpg.signal(Leg::Left, 1));
+        }
+        assert!(
+            minimum < -100.0,
+            "expected the unclamped filter to dip below zero, min {minimum}"
+        );
+    }
+
+    #[test]
+    fn invalid_settings_are_rejected_with_their_name() {
+        let oscillators = PhaseOscillators {
+            frequency_hz: 1.0,
+            coupling: -1.0,
+        };
+        let err = Cpg::new(
+            oscillators,
+            3.0,
+            Integrator::ExactFlow,
+            test_curves(),
+            [0.0, PI],
+            &[0.0, 1.0, 2.0],
+        )
+        .unwrap_err();
+        assert!(
+            matches!(
+                err,
+                CpgError::InvalidSetting {
+                    name: "coupling",
+                    ..
+                }
+            ),
+            "{err}"
+        );
+        let oscillators = PhaseOscillators {
+            frequency_hz: 1.0,
+            coupling: 1.0,
+        };
+        let err = Cpg::new(
+            oscillators,
+            3.0,
+            Integrator::Rk4 { max_step: 0.0 },
+            test_curves(),
+            [0.0, PI],
+            &[0.0, 1.0, 2.0],
+        )
+        .unwrap_err();
+        assert!(
+            matches!(
+                err,
+                CpgError::InvalidSetting {
+                    name: "max_step",
+                    ..
+                }
+            ),
+            "{err}"
+        );
+        let err = Cpg::new(
+            oscillators,
+            3.0,
+            Integrator::ExactFlow,
+            test_curves(),
+            [0.0, PI],
+            &[0.0],
+        )
+        .unwrap_err();
+        assert_eq!(
+            err,
+            CpgError::SignalCount {
+                curves: 3,
+                initial: 1
+            }
+        );
+    }
+}
