@@ -28,6 +28,7 @@ pub mod fmi2;
 pub mod fmu_state;
 pub mod instance;
 pub mod model_description;
+pub mod native;
 pub mod registry;
 pub mod types;
 pub mod variables;

@@ -1,1 +1,34 @@
-//! placeholder
+//! # orchestrator: FMI 2.0 co-simulation master for the exoskeleton gait FMUs
+//!
+//! * [`fmu`]: safe import of FMI 2.0 Co-Simulation FMUs (extraction, model description
+//!   checks, [`fmu::FmiSlave`]).
+//! * [`system`]: TOML system descriptions (FMUs, connections, parameters, experiment) and
+//!   their validation.
+//! * [`master`]: the lockstep master and its coupling scheme.
+//! * [`scoring`]: the stop rules and fitness functions of the walking evaluation.
+//! * [`walking`]: the walking evaluation the optimiser calls, over FMUs or in-process cores.
+//! * [`record`]: CSV recording (fmpy-compatible).
+//!
+//! The CLI (`orchestrator simulate|scenario|optimize|check`) is a thin layer over these.
+
+// Errors carry the file, instance and variable they are about; they are returned once per
+// run (never per communication step, where `SlaveError` is small), so their size is no cost.
+#![allow(clippy::result_large_err)]
+
+pub mod cli;
+pub mod error;
+pub mod fmu;
+pub mod locate;
+pub mod master;
+pub mod monolithic;
+pub mod optimize;
+pub mod plots;
+pub mod record;
+pub mod scenarios;
+pub mod scoring;
+pub mod simulate;
+pub mod slave;
+pub mod system;
+pub mod walking;
+
+pub use error::{Error, ImportError, SlaveError, SystemError};

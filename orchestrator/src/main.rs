@@ -1,1 +1,205 @@
-fn main() {}
+//! `orchestrator`: command-line front end of the co-simulation master.
+//!
+//! Every failure is printed as `error: ...` (with its causes) and exits with status 1;
+//! command-line mistakes exit with status 2 (clap's convention).
+
+// See lib.rs: errors are returned once per command.
+#![allow(clippy::result_large_err)]
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use clap::{Args, Parser, Subcommand};
+
+use orchestrator::error::Error;
+use orchestrator::scoring::FitnessKind;
+use orchestrator::simulate::{controller_parameters_from_json, simulate, Simulation};
+use orchestrator::system::{load_and_resolve, ResolvedSystem, SystemDescription};
+use orchestrator::{cli, locate};
+
+#[derive(Parser)]
+#[command(name = "orchestrator", version, about = "FMI 2.0 co-simulation master for the exoskeleton gait FMUs")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run a system (default: the body + controller walking system) and write a CSV.
+    Simulate(SimulateArgs),
+    /// Check a system file against its FMUs without running it.
+    Check {
+        /// The system description (TOML).
+        system: PathBuf,
+    },
+    /// Print an FMU's variables (after the same checks as a simulation).
+    Inspect {
+        /// The .fmu file.
+        fmu: PathBuf,
+    },
+    /// Run one of the validation scenarios of SPEC 5 and plot it.
+    Scenario(cli::ScenarioArgs),
+    /// Tune the controller's 72 parameters by particle swarm optimisation.
+    Optimize(cli::OptimizeArgs),
+}
+
+#[derive(Args)]
+struct SimulateArgs {
+    /// System description (TOML); default: the walking system of target/fmu.
+    #[arg(long)]
+    system: Option<PathBuf>,
+    /// Directory with body.fmu and controller.fmu for the default system.
+    #[arg(long)]
+    fmu_dir: Option<PathBuf>,
+    /// Controller parameters: JSON object keyed by controller parameter names.
+    #[arg(long)]
+    params: Option<PathBuf>,
+    /// Output CSV (time + recorded variables).
+    #[arg(long, short, default_value = "simulation.csv")]
+    output: PathBuf,
+    /// Communication step (s), overriding the system's.
+    #[arg(long)]
+    step: Option<f64>,
+    /// Stop time (s), overriding the system's.
+    #[arg(long)]
+    stop_time: Option<f64>,
+    /// Fitness function for walking systems: eq10, torque-power, speed-target.
+    #[arg(long)]
+    fitness: Option<FitnessKind>,
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Simulate(args) => run_simulate(args),
+        Command::Check { system } => run_check(&system),
+        Command::Inspect { fmu } => run_inspect(&fmu),
+        Command::Scenario(args) => cli::run_scenario(args),
+        Command::Optimize(args) => cli::run_optimize(args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(error) => {
+            eprintln!("error: {error}");
+            let mut source = std::error::Error::source(&error);
+            while let Some(cause) = source {
+                eprintln!("  caused by: {cause}");
+                source = cause.source();
+            }
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn print_warnings(system: &ResolvedSystem) {
+    for warning in &system.warnings {
+        eprintln!("warning: {warning}");
+    }
+}
+
+fn run_simulate(args: SimulateArgs) -> Result<(), Error> {
+    let mut description = match &args.system {
+        Some(path) => SystemDescription::from_file(path)?,
+        None => SystemDescription::default_walking(&args.fmu_dir.clone().unwrap_or_else(locate::default_fmu_dir)),
+    };
+    if let Some(step) = args.step {
+        description.step = step;
+    }
+    if let Some(stop) = args.stop_time {
+        description.stop_time = stop;
+    }
+    if let (Some(kind), Some(walking)) = (args.fitness, description.walking.as_mut()) {
+        walking.fitness = kind;
+    }
+    let mut system = load_and_resolve(&description)?;
+    print_warnings(&system);
+    if let Some(path) = &args.params {
+        let controller = system
+            .walking
+            .map(|roles| roles.controller)
+            .or_else(|| system.fmu_index("controller"))
+            .ok_or_else(|| Error::Usage("--params needs a system with a controller ([walking] table or an instance named \"controller\")".into()))?;
+        let values = controller_parameters_from_json(path, &system, controller)?;
+        system.fmus[controller].start_values.extend(values);
+    }
+    let simulation = simulate(&system)?;
+    simulation
+        .recorder
+        .write_csv(&args.output)
+        .map_err(|e| Error::Io {
+            context: format!("writing {}", args.output.display()),
+            source: e,
+        })?;
+    print_summary(&simulation, &args.output);
+    match simulation.failure() {
+        Some(error) => Err(error),
+        None => Ok(()),
+    }
+}
+
+fn print_summary(simulation: &Simulation, csv: &Path) {
+    println!("wrote {} ({} rows)", csv.display(), simulation.recorder.len());
+    println!("time simulated: {:.4} s", simulation.end.end_time);
+    match &simulation.walking {
+        Some(outcome) => {
+            let m = &outcome.metrics;
+            println!("stop reason:    {}", outcome.stop);
+            println!("distance:       {:.4} m", m.distance);
+            println!("active torque:  {:.4} N·m·s", m.torque_active);
+            println!("mean speed:     {:.4} m/s", m.mean_speed());
+            println!("positive work:  {:.4} J", m.positive_work);
+            println!("fitness:        {:.6}", outcome.fitness);
+        }
+        None => {
+            let reason = match &simulation.end.failure {
+                Some(failure) => format!("failure: {failure}"),
+                None => "completed".to_owned(),
+            };
+            println!("stop reason:    {reason}");
+        }
+    }
+}
+
+fn run_check(path: &Path) -> Result<(), Error> {
+    let description = SystemDescription::from_file(path)?;
+    let system = load_and_resolve(&description)?;
+    print_warnings(&system);
+    orchestrator::master::plan_exchange(&system)?;
+    println!(
+        "{}: {} FMUs, {} connections, {} recorded variables, h = {} s, {} .. {} s: OK",
+        path.display(),
+        system.fmus.len(),
+        system.connections.len(),
+        system.record.len(),
+        system.step,
+        system.start_time,
+        system.stop_time
+    );
+    for c in &system.connections {
+        println!("  {} -> {}", system.qualified_name(c.from), system.qualified_name(c.to));
+    }
+    Ok(())
+}
+
+fn run_inspect(path: &Path) -> Result<(), Error> {
+    let (_extracted, interface) = orchestrator::fmu::inspect(path)?;
+    println!(
+        "{}: model {:?}, modelIdentifier {:?}, {} variables",
+        path.display(),
+        interface.model_name,
+        interface.model_identifier,
+        interface.variables.len()
+    );
+    for v in &interface.variables {
+        println!(
+            "  {:<40} {:<11} {:<8} vr={:<5} start={}",
+            v.name,
+            v.causality.as_str(),
+            v.var_type.to_string(),
+            v.value_reference,
+            v.start.as_deref().unwrap_or("-")
+        );
+    }
+    Ok(())
+}

@@ -1,0 +1,160 @@
+//! Error types. Every error names the file, FMU instance or variable it is about, so that a
+//! message printed by the CLI is enough to find the fault without a debugger.
+
+use std::path::PathBuf;
+
+/// Why an FMU archive could not be imported.
+#[derive(Debug, thiserror::Error)]
+pub enum ImportError {
+    #[error("cannot read FMU file {path}: {source}")]
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error("{path} is not a valid FMU (zip) archive: {source}")]
+    Zip {
+        path: PathBuf,
+        #[source]
+        source: zip::result::ZipError,
+    },
+    #[error("{path}: archive entry {entry:?} would be extracted outside the FMU directory (path traversal); refusing to import")]
+    PathTraversal { path: PathBuf, entry: String },
+    #[error("{path}: archive entry {entry:?} is a symbolic link; FMUs must not contain links")]
+    Symlink { path: PathBuf, entry: String },
+    #[error("{path}: archive would unpack to more than {limit_bytes} bytes (entry {entry:?}); refusing to import")]
+    TooLarge {
+        path: PathBuf,
+        entry: String,
+        limit_bytes: u64,
+    },
+    #[error("{path}: archive has more than {limit} entries; refusing to import")]
+    TooManyEntries { path: PathBuf, limit: usize },
+    #[error("{path}: cannot extract into a temporary directory: {source}")]
+    Extract {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error("{path}: no modelDescription.xml at the archive root")]
+    MissingModelDescription { path: PathBuf },
+    #[error("{path}: modelDescription.xml is not valid FMI 2.0 XML: {message}")]
+    ModelDescription { path: PathBuf, message: String },
+    #[error("{path}: fmiVersion is {found:?}; only FMI 2.0 is supported")]
+    FmiVersion { path: PathBuf, found: String },
+    #[error("{path}: the FMU does not support Co-Simulation (no <CoSimulation> element)")]
+    NotCoSimulation { path: PathBuf },
+    #[error("{path}: variable {name:?}: {problem}")]
+    Variable {
+        path: PathBuf,
+        name: String,
+        problem: String,
+    },
+    #[error("{path}: no binary for this platform: expected {expected}")]
+    MissingBinary { path: PathBuf, expected: String },
+    #[error("{path}: {message}")]
+    Fmi { path: PathBuf, message: String },
+}
+
+/// A call into an FMU instance (or an in-process model) failed.
+#[derive(Debug, Clone, thiserror::Error)]
+#[error("instance {instance:?}: {call} failed: {status}")]
+pub struct SlaveError {
+    pub instance: String,
+    /// The FMI function (or its in-process equivalent), e.g. `fmi2DoStep`.
+    pub call: &'static str,
+    /// The status or message the slave returned.
+    pub status: String,
+}
+
+/// A system description is unusable. Each variant names what is wrong and where.
+#[derive(Debug, thiserror::Error)]
+pub enum SystemError {
+    #[error("cannot read system file {path}: {source}")]
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error("system file {path}: {message}")]
+    Parse { path: PathBuf, message: String },
+    #[error("system: {0}")]
+    Invalid(String),
+    #[error("system: unknown FMU instance {instance:?} in {context} (known: {known})")]
+    UnknownInstance {
+        instance: String,
+        context: String,
+        known: String,
+    },
+    #[error("system: FMU {instance:?} has no variable {variable:?} (used in {context})")]
+    UnknownVariable {
+        instance: String,
+        variable: String,
+        context: String,
+    },
+    #[error("system: {instance}.{variable} has causality {found}, but {context} needs {expected}")]
+    Causality {
+        instance: String,
+        variable: String,
+        found: String,
+        expected: String,
+        context: String,
+    },
+    #[error("system: connection {from} -> {to}: type mismatch ({from_type} vs {to_type})")]
+    TypeMismatch {
+        from: String,
+        to: String,
+        from_type: String,
+        to_type: String,
+    },
+    #[error("system: input {input} is fed twice (by {first} and by {second})")]
+    InputFedTwice {
+        input: String,
+        first: String,
+        second: String,
+    },
+    #[error("system: value for {instance}.{variable} is unusable: {problem}")]
+    BadValue {
+        instance: String,
+        variable: String,
+        problem: String,
+    },
+    #[error("system: algebraic loop through direct-feedthrough outputs: {0}")]
+    AlgebraicLoop(String),
+    #[error(transparent)]
+    Import(#[from] ImportError),
+}
+
+/// Top-level error of the library and the CLI.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    #[error(transparent)]
+    Import(#[from] ImportError),
+    #[error(transparent)]
+    System(#[from] SystemError),
+    #[error(transparent)]
+    Slave(#[from] SlaveError),
+    #[error("controller parameters {path}: {message}")]
+    Parameters { path: PathBuf, message: String },
+    #[error("{context}: {source}")]
+    Io {
+        context: String,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error("plot {path}: {message}")]
+    Plot { path: PathBuf, message: String },
+    #[error("optimisation: {0}")]
+    Optimize(String),
+    #[error("{0}")]
+    Usage(String),
+}
+
+impl Error {
+    pub(crate) fn io(context: impl Into<String>, source: std::io::Error) -> Self {
+        Error::Io {
+            context: context.into(),
+            source,
+        }
+    }
+}

@@ -1,0 +1,644 @@
+//! The lockstep co-simulation master (SPEC 4.1).
+//!
+//! # Coupling scheme
+//!
+//! Fixed communication step h; communication points t_k = t_0 + k·h (computed by
+//! multiplication, so no drift), the last one clipped to the stop time. At every point t_k:
+//!
+//! 1. **Exchange.** Every connection copies an output's value at t_k to an input, in an order
+//!    that respects direct feedthrough: an output that depends directly on some input (per
+//!    `<ModelStructure><Outputs>` of its FMU) is read only after that input has been set.
+//!    For the walking system this is: read the body's joint angles and velocities at t_k
+//!    (they are states, no feedthrough) → set them on the controller → read the controller's
+//!    torques at t_k (direct feedthrough: τ = −k(θ−θref) − b(θ̇−θ̇ref) from the inputs just
+//!    set) → set them on the body. An algebraic loop (a cycle through feedthrough outputs)
+//!    is refused when the plan is built.
+//! 2. **Observe.** Observers (recorder, stop rules, scoring) read any variable. All inputs and
+//!    outputs are mutually consistent at t_k here, so a recorded row at t_k shows the torque
+//!    that is applied over [t_k, t_k+1].
+//! 3. **Step.** Every FMU does `fmi2DoStep(t_k, h)` with its inputs held constant (zero-order
+//!    hold) over [t_k, t_k+1]. The FMUs step from the same state time and do not see each
+//!    other's values inside the step (a Jacobi step with a Gauss-Seidel exchange at the
+//!    communication point). The body integrates its own dynamics with internal sub-steps.
+//!
+//! The coupling error is that of the zero-order hold of the torques: first order in h for
+//! the trajectory (see the convergence test in `tests/fmus.rs`).
+
+use crate::error::{SlaveError, SystemError};
+use crate::slave::{Slave, StartValue};
+use crate::system::{Connection, ResolvedSystem};
+
+/// What an [`Observer`] wants after seeing a communication point.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Flow {
+    Continue,
+    Stop,
+}
+
+/// Sees the system at every communication point, after the exchange and before the step.
+pub trait Observer {
+    fn observe(&mut self, time: f64, slaves: &mut [Box<dyn Slave>]) -> Result<Flow, SlaveError>;
+}
+
+/// Observes nothing.
+pub struct NoObserver;
+
+impl Observer for NoObserver {
+    fn observe(&mut self, _time: f64, _slaves: &mut [Box<dyn Slave>]) -> Result<Flow, SlaveError> {
+        Ok(Flow::Continue)
+    }
+}
+
+impl<A: Observer, B: Observer> Observer for (A, B) {
+    fn observe(&mut self, time: f64, slaves: &mut [Box<dyn Slave>]) -> Result<Flow, SlaveError> {
+        let first = self.0.observe(time, slaves)?;
+        let second = self.1.observe(time, slaves)?;
+        Ok(if first == Flow::Stop || second == Flow::Stop {
+            Flow::Stop
+        } else {
+            Flow::Continue
+        })
+    }
+}
+
+impl<T: Observer + ?Sized> Observer for &mut T {
+    fn observe(&mut self, time: f64, slaves: &mut [Box<dyn Slave>]) -> Result<Flow, SlaveError> {
+        (**self).observe(time, slaves)
+    }
+}
+
+/// One batch of the exchange: values read from one slave's outputs, written to another's
+/// inputs, in one `fmi2GetReal` and one `fmi2SetReal`.
+#[derive(Debug, Clone)]
+pub struct Transfer {
+    pub from: usize,
+    pub from_refs: Vec<u32>,
+    pub to: usize,
+    pub to_refs: Vec<u32>,
+    buffer: Vec<f64>,
+}
+
+/// Orders the connections of `system` so that feedthrough outputs are read after the inputs
+/// they depend on are set, and groups consecutive connections between the same pair of FMUs.
+pub fn plan_exchange(system: &ResolvedSystem) -> Result<Vec<Transfer>, SystemError> {
+    let connections = &system.connections;
+    let n = connections.len();
+    // c_a must precede c_b when c_b reads an output of the FMU that c_a writes to, and that
+    // output depends directly on the input c_a sets.
+    let mut successors: Vec<Vec<usize>> = vec![Vec::new(); n];
+    let mut indegree = vec![0usize; n];
+    for (a, ca) in connections.iter().enumerate() {
+        for (b, cb) in connections.iter().enumerate() {
+            if ca.to.fmu == cb.from.fmu
+                && system.fmus[cb.from.fmu]
+                    .interface
+                    .output_depends_on(cb.from.variable, ca.to.variable)
+            {
+                successors[a].push(b);
+                indegree[b] += 1;
+            }
+        }
+    }
+    // Kahn's algorithm; among ready connections prefer one between the same FMUs as the last
+    // one taken (so batches stay large), then the lowest index (so the order is stable).
+    let mut ready: Vec<usize> = (0..n).filter(|&i| indegree[i] == 0).collect();
+    let mut order: Vec<usize> = Vec::with_capacity(n);
+    while !ready.is_empty() {
+        let pair = |c: &Connection| (c.from.fmu, c.to.fmu);
+        let position = order
+            .last()
+            .and_then(|&last| ready.iter().position(|&i| pair(&connections[i]) == pair(&connections[last])))
+            .unwrap_or_else(|| {
+                let min = ready.iter().enumerate().min_by_key(|(_, &i)| i).map(|(p, _)| p);
+                min.unwrap_or(0)
+            });
+        let next = ready.swap_remove(position);
+        order.push(next);
+        for &s in &successors[next] {
+            indegree[s] -= 1;
+            if indegree[s] == 0 {
+                ready.push(s);
+            }
+        }
+    }
+    if order.len() < n {
+        let in_loop: Vec<String> = (0..n)
+            .filter(|&i| indegree[i] > 0)
+            .map(|i| {
+                let c = &connections[i];
+                format!("{} -> {}", system.qualified_name(c.from), system.qualified_name(c.to))
+            })
+            .collect();
+        return Err(SystemError::AlgebraicLoop(in_loop.join(", ")));
+    }
+
+    let mut transfers: Vec<Transfer> = Vec::new();
+    for i in order {
+        let c = connections[i];
+        let from_ref = system.fmus[c.from.fmu].interface.variables[c.from.variable].value_reference;
+        let to_ref = system.fmus[c.to.fmu].interface.variables[c.to.variable].value_reference;
+        match transfers.last_mut() {
+            Some(t) if t.from == c.from.fmu && t.to == c.to.fmu => {
+                t.from_refs.push(from_ref);
+                t.to_refs.push(to_ref);
+                t.buffer.push(0.0);
+            }
+            _ => transfers.push(Transfer {
+                from: c.from.fmu,
+                from_refs: vec![from_ref],
+                to: c.to.fmu,
+                to_refs: vec![to_ref],
+                buffer: vec![0.0],
+            }),
+        }
+    }
+    Ok(transfers)
+}
+
+/// How a run ended.
+#[derive(Debug, Clone)]
+pub struct RunEnd {
+    /// The last communication point reached (s).
+    pub end_time: f64,
+    /// Communication steps taken.
+    pub steps: usize,
+    /// An observer asked to stop (e.g. a stop rule fired).
+    pub stopped_by_observer: bool,
+    /// A slave call failed during the run (e.g. `fmi2DoStep` returned `fmi2Error`); the run
+    /// ended at `end_time`, the last point where every call succeeded.
+    pub failure: Option<SlaveError>,
+}
+
+/// Drives a set of slaves in lockstep (see the module documentation for the scheme).
+pub struct Master {
+    slaves: Vec<Box<dyn Slave>>,
+    start_values: Vec<Vec<StartValue>>,
+    transfers: Vec<Transfer>,
+    step: f64,
+    start_time: f64,
+    stop_time: f64,
+    initialized: bool,
+}
+
+impl Master {
+    /// `slaves` must be in the order of `system.fmus` and have the same interfaces.
+    pub fn new(system: &ResolvedSystem, slaves: Vec<Box<dyn Slave>>) -> Result<Self, SystemError> {
+        if slaves.len() != system.fmus.len() {
+            return Err(SystemError::Invalid(format!(
+                "{} slaves for {} FMUs",
+                slaves.len(),
+                system.fmus.len()
+            )));
+        }
+        for (slave, fmu) in slaves.iter().zip(&system.fmus) {
+            if slave.interface().variables != fmu.interface.variables {
+                return Err(SystemError::Invalid(format!(
+                    "instance {}: the loaded model's variables differ from those the system was checked against",
+                    fmu.name
+                )));
+            }
+        }
+        Ok(Master {
+            slaves,
+            start_values: system.fmus.iter().map(|f| f.start_values.clone()).collect(),
+            transfers: plan_exchange(system)?,
+            step: system.step,
+            start_time: system.start_time,
+            stop_time: system.stop_time,
+            initialized: false,
+        })
+    }
+
+    pub fn slaves_mut(&mut self) -> &mut [Box<dyn Slave>] {
+        &mut self.slaves
+    }
+
+    pub fn transfers(&self) -> &[Transfer] {
+        &self.transfers
+    }
+
+    pub fn step_size(&self) -> f64 {
+        self.step
+    }
+
+    pub fn start_time(&self) -> f64 {
+        self.start_time
+    }
+
+    pub fn stop_time(&self) -> f64 {
+        self.stop_time
+    }
+
+    /// Changes the stop time (s) for the next run.
+    pub fn set_stop_time(&mut self, stop_time: f64) {
+        self.stop_time = stop_time;
+    }
+
+    /// Changes the communication step (s) for the next run.
+    pub fn set_step_size(&mut self, step: f64) {
+        self.step = step;
+    }
+
+    /// Sets the system's start values plus `overrides` (per slave index, applied after the
+    /// system's own, so they win), then initialises every slave at the start time. A slave
+    /// already used in a run is reset (`fmi2Reset`) first.
+    pub fn initialize(&mut self, overrides: &[(usize, &[StartValue])]) -> Result<(), SlaveError> {
+        if self.initialized {
+            for slave in &mut self.slaves {
+                slave.reset()?;
+            }
+        }
+        self.initialized = true;
+        for (index, slave) in self.slaves.iter_mut().enumerate() {
+            slave.set_start_values(&self.start_values[index])?;
+            for (_, values) in overrides.iter().filter(|(i, _)| *i == index) {
+                slave.set_start_values(values)?;
+            }
+        }
+        for slave in &mut self.slaves {
+            slave.initialize(self.start_time)?;
+        }
+        Ok(())
+    }
+
+    /// Number of communication steps from start to stop.
+    pub fn step_count(&self) -> usize {
+        let span = (self.stop_time - self.start_time) / self.step;
+        // A span within rounding of an integer is that integer (10 / 0.001 = 10000.000000000002).
+        (span - 1e-9 * span.max(1.0)).ceil().max(1.0) as usize
+    }
+
+    /// The communication point k (s); the last one is the stop time exactly.
+    #[inline]
+    pub fn time_at(&self, k: usize, steps: usize) -> f64 {
+        if k >= steps {
+            self.stop_time
+        } else {
+            self.start_time + k as f64 * self.step
+        }
+    }
+
+    #[inline]
+    fn exchange(&mut self) -> Result<(), SlaveError> {
+        for transfer in &mut self.transfers {
+            self.slaves[transfer.from].get_real(&transfer.from_refs, &mut transfer.buffer)?;
+            self.slaves[transfer.to].set_real(&transfer.to_refs, &transfer.buffer)?;
+        }
+        Ok(())
+    }
+
+    /// Runs from the start time to the stop time (after [`Master::initialize`]), calling
+    /// `observer` at every communication point. Errors of slave calls during the run do not
+    /// abort: they end the run and are reported in [`RunEnd::failure`].
+    pub fn run(&mut self, observer: &mut dyn Observer) -> RunEnd {
+        let steps = self.step_count();
+        let mut end = RunEnd {
+            end_time: self.start_time,
+            steps: 0,
+            stopped_by_observer: false,
+            failure: None,
+        };
+        for k in 0..=steps {
+            let time = self.time_at(k, steps);
+            if let Err(e) = self.exchange() {
+                end.failure = Some(e);
+                return end;
+            }
+            end.end_time = time;
+            end.steps = k;
+            match observer.observe(time, &mut self.slaves) {
+                Ok(Flow::Continue) => {}
+                Ok(Flow::Stop) => {
+                    end.stopped_by_observer = true;
+                    return end;
+                }
+                Err(e) => {
+                    end.failure = Some(e);
+                    return end;
+                }
+            }
+            if k == steps {
+                break;
+            }
+            let h = self.time_at(k + 1, steps) - time;
+            for slave in &mut self.slaves {
+                if let Err(e) = slave.do_step(time, h) {
+                    end.failure = Some(e);
+                    return end;
+                }
+            }
+        }
+        end
+    }
+
+    /// `fmi2Terminate` on every slave (errors are returned, the first one wins).
+    pub fn terminate(&mut self) -> Result<(), SlaveError> {
+        let mut first = Ok(());
+        for slave in &mut self.slaves {
+            if let Err(e) = slave.terminate() {
+                if first.is_ok() {
+                    first = Err(e);
+                }
+            }
+        }
+        first
+    }
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+    use crate::fmu::description::{Causality, Dependencies, ModelInterface, VarType, Variability, VariableInfo};
+    use crate::slave::Value;
+    use crate::system::{resolve, SystemDescription};
+
+    pub(crate) fn var(name: &str, vr: u32, causality: Causality, deps: Option<Dependencies>) -> VariableInfo {
+        VariableInfo {
+            name: name.into(),
+            value_reference: vr,
+            causality,
+            variability: if causality == Causality::Parameter {
+                Variability::Fixed
+            } else {
+                Variability::Continuous
+            },
+            var_type: VarType::Real,
+            start: None,
+            description: None,
+            output_dependencies: deps,
+        }
+    }
+
+    /// A unit mass on a line, pushed by input `force`; outputs `x` and `v` (states, no
+    /// feedthrough). Integrated exactly over each step (constant force).
+    pub(crate) struct Mass {
+        interface: ModelInterface,
+        x0: f64,
+        x: f64,
+        v: f64,
+        force: f64,
+    }
+
+    impl Mass {
+        pub(crate) fn new() -> Self {
+            let interface = ModelInterface::from_variables(
+                "mass",
+                "mass",
+                vec![
+                    var("x", 0, Causality::Output, Some(Dependencies::Inputs(vec![]))),
+                    var("v", 1, Causality::Output, Some(Dependencies::Inputs(vec![]))),
+                    var("force", 2, Causality::Input, None),
+                    var("x0", 3, Causality::Parameter, None),
+                ],
+            )
+            .expect("interface");
+            Mass {
+                interface,
+                x0: 1.0,
+                x: 0.0,
+                v: 0.0,
+                force: 0.0,
+            }
+        }
+    }
+
+    impl Slave for Mass {
+        fn instance_name(&self) -> &str {
+            "mass"
+        }
+        fn interface(&self) -> &ModelInterface {
+            &self.interface
+        }
+        fn reset(&mut self) -> Result<(), SlaveError> {
+            self.x0 = 1.0;
+            Ok(())
+        }
+        fn set_start_values(&mut self, values: &[StartValue]) -> Result<(), SlaveError> {
+            for s in values {
+                if let (3, Value::Real(x)) = (s.value_reference, s.value) {
+                    self.x0 = x;
+                }
+            }
+            Ok(())
+        }
+        fn initialize(&mut self, _start_time: f64) -> Result<(), SlaveError> {
+            self.x = self.x0;
+            self.v = 0.0;
+            self.force = 0.0;
+            Ok(())
+        }
+        fn get_real(&mut self, refs: &[u32], values: &mut [f64]) -> Result<(), SlaveError> {
+            for (r, out) in refs.iter().zip(values) {
+                *out = match r {
+                    0 => self.x,
+                    1 => self.v,
+                    2 => self.force,
+                    _ => self.x0,
+                };
+            }
+            Ok(())
+        }
+        fn set_real(&mut self, refs: &[u32], values: &[f64]) -> Result<(), SlaveError> {
+            for (r, v) in refs.iter().zip(values) {
+                if *r == 2 {
+                    self.force = *v;
+                }
+            }
+            Ok(())
+        }
+        fn do_step(&mut self, _time: f64, h: f64) -> Result<(), SlaveError> {
+            self.x += self.v * h + 0.5 * self.force * h * h;
+            self.v += self.force * h;
+            Ok(())
+        }
+        fn terminate(&mut self) -> Result<(), SlaveError> {
+            Ok(())
+        }
+    }
+
+    /// A spring-damper "controller": force = −k·x − c·v from its inputs (direct feedthrough).
+    pub(crate) struct Spring {
+        interface: ModelInterface,
+        x: f64,
+        v: f64,
+        k: f64,
+        c: f64,
+    }
+
+    impl Spring {
+        pub(crate) fn new(k: f64, c: f64) -> Self {
+            let interface = ModelInterface::from_variables(
+                "spring",
+                "spring",
+                vec![
+                    var("x", 0, Causality::Input, None),
+                    var("v", 1, Causality::Input, None),
+                    var("force", 2, Causality::Output, Some(Dependencies::Inputs(vec![0, 1]))),
+                ],
+            )
+            .expect("interface");
+            Spring { interface, x: 0.0, v: 0.0, k, c }
+        }
+    }
+
+    impl Slave for Spring {
+        fn instance_name(&self) -> &str {
+            "spring"
+        }
+        fn interface(&self) -> &ModelInterface {
+            &self.interface
+        }
+        fn reset(&mut self) -> Result<(), SlaveError> {
+            Ok(())
+        }
+        fn set_start_values(&mut self, _values: &[StartValue]) -> Result<(), SlaveError> {
+            Ok(())
+        }
+        fn initialize(&mut self, _start_time: f64) -> Result<(), SlaveError> {
+            Ok(())
+        }
+        fn get_real(&mut self, refs: &[u32], values: &mut [f64]) -> Result<(), SlaveError> {
+            for (r, out) in refs.iter().zip(values) {
+                *out = match r {
+                    0 => self.x,
+                    1 => self.v,
+                    _ => -self.k * self.x - self.c * self.v,
+                };
+            }
+            Ok(())
+        }
+        fn set_real(&mut self, refs: &[u32], values: &[f64]) -> Result<(), SlaveError> {
+            for (r, v) in refs.iter().zip(values) {
+                match r {
+                    0 => self.x = *v,
+                    1 => self.v = *v,
+                    _ => {}
+                }
+            }
+            Ok(())
+        }
+        fn do_step(&mut self, _time: f64, _h: f64) -> Result<(), SlaveError> {
+            Ok(())
+        }
+        fn terminate(&mut self) -> Result<(), SlaveError> {
+            Ok(())
+        }
+    }
+
+    pub(crate) fn oscillator_system(step: f64, stop: f64) -> (ResolvedSystem, Vec<Box<dyn Slave>>) {
+        let text = format!("step = {step:e}\nstop_time = {stop:e}\n[fmu.mass]\npath = \"m\"\n[fmu.spring]\npath = \"s\"\n");
+        let description: SystemDescription = toml::from_str(&text).expect("toml");
+        let mass = Mass::new();
+        let spring = Spring::new(4.0, 0.0);
+        let system = resolve(
+            &description,
+            vec![mass.interface().clone(), spring.interface().clone()],
+        )
+        .expect("resolve");
+        (system, vec![Box::new(mass), Box::new(spring)])
+    }
+
+    struct Trace(Vec<(f64, f64)>);
+
+    impl Observer for Trace {
+        fn observe(&mut self, time: f64, slaves: &mut [Box<dyn Slave>]) -> Result<Flow, SlaveError> {
+            let mut x = [0.0];
+            slaves[0].get_real(&[0], &mut x)?;
+            self.0.push((time, x[0]));
+            Ok(Flow::Continue)
+        }
+    }
+
+    #[test]
+    fn exchange_reads_states_then_feedthrough() {
+        let (system, _) = oscillator_system(0.01, 1.0);
+        let transfers = plan_exchange(&system).expect("plan");
+        // mass -> spring first (x, v), then spring -> mass (force).
+        assert_eq!(transfers.len(), 2);
+        assert_eq!((transfers[0].from, transfers[0].to), (0, 1));
+        assert_eq!(transfers[0].from_refs.len(), 2);
+        assert_eq!((transfers[1].from, transfers[1].to), (1, 0));
+    }
+
+    #[test]
+    fn algebraic_loop_is_refused() {
+        // Make the mass's x depend directly on its force input: mass -> spring -> mass loop.
+        let (mut system, _) = oscillator_system(0.01, 1.0);
+        let mut variables = system.fmus[0].interface.variables.clone();
+        variables[0].output_dependencies = Some(Dependencies::AllInputs);
+        system.fmus[0].interface = ModelInterface::from_variables("mass", "mass", variables).expect("iface");
+        let err = plan_exchange(&system).expect_err("loop");
+        assert!(matches!(err, SystemError::AlgebraicLoop(_)), "{err}");
+    }
+
+    #[test]
+    fn time_grid_hits_stop_exactly() {
+        let (system, slaves) = oscillator_system(1e-3, 10.0);
+        let master = Master::new(&system, slaves).expect("master");
+        assert_eq!(master.step_count(), 10_000);
+        assert_eq!(master.time_at(10_000, 10_000), 10.0);
+        let (system, slaves) = oscillator_system(0.3, 1.0);
+        let master = Master::new(&system, slaves).expect("master");
+        assert_eq!(master.step_count(), 4); // 0, 0.3, 0.6, 0.9, 1.0
+    }
+
+    /// The coupled oscillator x'' = −4x with x(0) = 1 (exact: cos 2t) converges to first order
+    /// in h under the zero-order-hold scheme.
+    #[test]
+    fn coupled_oscillator_converges_first_order() {
+        let error_at = |h: f64| {
+            let (system, slaves) = oscillator_system(h, 2.0);
+            let mut master = Master::new(&system, slaves).expect("master");
+            master.initialize(&[]).expect("init");
+            let mut trace = Trace(Vec::new());
+            let end = master.run(&mut trace);
+            assert!(end.failure.is_none());
+            assert_eq!(end.end_time, 2.0);
+            trace.0.iter().map(|(t, x)| (x - (2.0 * t).cos()).abs()).fold(0.0, f64::max)
+        };
+        let e1 = error_at(0.01);
+        let e2 = error_at(0.005);
+        let e3 = error_at(0.0025);
+        let order1 = (e1 / e2).log2();
+        let order2 = (e2 / e3).log2();
+        assert!(e3 < 0.01, "error {e3}");
+        assert!((order1 - 1.0).abs() < 0.2 && (order2 - 1.0).abs() < 0.2, "orders {order1} {order2}");
+    }
+
+    #[test]
+    fn overrides_and_reset_between_runs() {
+        let (system, slaves) = oscillator_system(0.01, 0.5);
+        let mut master = Master::new(&system, slaves).expect("master");
+        let x0 = [StartValue {
+            value_reference: 3,
+            value: Value::Real(2.0),
+        }];
+        master.initialize(&[(0, &x0)]).expect("init");
+        let mut first = Trace(Vec::new());
+        master.run(&mut first);
+        assert_eq!(first.0[0].1, 2.0);
+        master.initialize(&[]).expect("re-init");
+        let mut second = Trace(Vec::new());
+        master.run(&mut second);
+        assert_eq!(second.0[0].1, 1.0, "reset restores the default start value");
+    }
+
+    struct StopAt(f64);
+
+    impl Observer for StopAt {
+        fn observe(&mut self, time: f64, _slaves: &mut [Box<dyn Slave>]) -> Result<Flow, SlaveError> {
+            Ok(if time >= self.0 { Flow::Stop } else { Flow::Continue })
+        }
+    }
+
+    #[test]
+    fn observer_stops_the_run() {
+        let (system, slaves) = oscillator_system(0.1, 10.0);
+        let mut master = Master::new(&system, slaves).expect("master");
+        master.initialize(&[]).expect("init");
+        let end = master.run(&mut StopAt(0.45));
+        assert!(end.stopped_by_observer);
+        assert!((end.end_time - 0.5).abs() < 1e-12);
+        assert_eq!(end.steps, 5);
+    }
+}

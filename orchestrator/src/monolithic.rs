@@ -1,0 +1,606 @@
+//! The in-process ("monolithic") path: the `fmu-body` and `fmu-controller` cores called
+//! directly, wrapped as [`Slave`]s under the FMUs' variable names (SPEC 7).
+//!
+//! The same [`crate::master::Master`], the same exchange plan, stop rules and scoring run
+//! over these as over the FMUs, so the only difference between the two paths is the FMI
+//! layer (C calls, state checks, value-reference dispatch inside the FMU). The benchmark
+//! compares them to measure that overhead; the optimiser may use this path directly.
+//!
+//! Only the variables the master, the scenarios and the optimiser use are exposed (a subset
+//! of the FMUs' interfaces). "Value references" are indices into the adapter's own table.
+
+use fmu_body::{dof, Body, BodyModel, BodyParams, Outputs, NJ, NQ};
+use fmu_controller::params::{self as controller_params, ControllerParams, Joint};
+use fmu_controller::{Controller, ControllerConfig, JOINT_COUNT};
+
+use crate::error::SlaveError;
+use crate::fmu::description::{Causality, Dependencies, ModelInterface, VarType, Variability, VariableInfo};
+use crate::scoring::JOINTS;
+use crate::slave::{Slave, StartValue, Value};
+
+fn variable(name: String, causality: Causality, var_type: VarType, start: Option<String>) -> VariableInfo {
+    let variability = match (causality, var_type) {
+        (Causality::Parameter, _) => Variability::Fixed,
+        (_, VarType::Real) => Variability::Continuous,
+        _ => Variability::Discrete,
+    };
+    VariableInfo {
+        name,
+        value_reference: 0,
+        causality,
+        variability,
+        var_type,
+        start,
+        description: None,
+        output_dependencies: (causality == Causality::Output).then(|| Dependencies::Inputs(Vec::new())),
+    }
+}
+
+/// A variable of the in-process body.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum BodyVar {
+    Angle(usize),
+    Velocity(usize),
+    PassiveTorque(usize),
+    PelvisX,
+    PelvisY,
+    PelvisVx,
+    PelvisVy,
+    BackAngle,
+    ComX,
+    ComY,
+    Grf(usize, usize),
+    Heel(usize, usize),
+    Toe(usize, usize),
+    KineticEnergy,
+    PotentialEnergy,
+    Torque(usize),
+    /// Initial coordinate `q0[i]` (parameter).
+    Q0(usize),
+    /// Initial velocity `qd0[i]` (parameter).
+    Qd0(usize),
+    GroundHeight,
+    SolverStep,
+    TrunkFixed,
+    StopsEnabled,
+}
+
+/// The body core as a slave. Defaults: [`fmu_body::scenario::swing`], as the FMU's.
+pub struct BodyCore {
+    name: String,
+    interface: ModelInterface,
+    table: Vec<BodyVar>,
+    default_params: BodyParams,
+    default_q0: [f64; NQ],
+    default_qd0: [f64; NQ],
+    params: BodyParams,
+    q0: [f64; NQ],
+    qd0: [f64; NQ],
+    torque: [f64; NJ],
+    body: Option<Body>,
+    outputs: Outputs,
+    outputs_current: bool,
+}
+
+impl BodyCore {
+    pub fn new(instance_name: &str) -> Self {
+        let scenario = fmu_body::scenario::swing();
+        let mut table = Vec::new();
+        let mut variables = Vec::new();
+        let mut add = |name: String, var: BodyVar, causality: Causality, var_type: VarType| {
+            table.push(var);
+            variables.push(variable(name, causality, var_type, None));
+        };
+        use Causality::{Input, Output, Parameter};
+        for (j, joint) in JOINTS.iter().enumerate() {
+            add(format!("{joint}.angle"), BodyVar::Angle(j), Output, VarType::Real);
+            add(format!("{joint}.velocity"), BodyVar::Velocity(j), Output, VarType::Real);
+            add(format!("{joint}.passive_torque"), BodyVar::PassiveTorque(j), Output, VarType::Real);
+        }
+        add("pelvis.x".into(), BodyVar::PelvisX, Output, VarType::Real);
+        add("pelvis.y".into(), BodyVar::PelvisY, Output, VarType::Real);
+        add("pelvis.vx".into(), BodyVar::PelvisVx, Output, VarType::Real);
+        add("pelvis.vy".into(), BodyVar::PelvisVy, Output, VarType::Real);
+        add("back.angle".into(), BodyVar::BackAngle, Output, VarType::Real);
+        add("com.x".into(), BodyVar::ComX, Output, VarType::Real);
+        add("com.y".into(), BodyVar::ComY, Output, VarType::Real);
+        for (leg, side) in ["l", "r"].iter().enumerate() {
+            for (axis, a) in ["x", "y"].iter().enumerate() {
+                add(format!("grf_{side}.{a}"), BodyVar::Grf(leg, axis), Output, VarType::Real);
+                add(format!("heel_{side}.{a}"), BodyVar::Heel(leg, axis), Output, VarType::Real);
+                add(format!("toe_{side}.{a}"), BodyVar::Toe(leg, axis), Output, VarType::Real);
+            }
+        }
+        add("energy.kinetic".into(), BodyVar::KineticEnergy, Output, VarType::Real);
+        add("energy.potential".into(), BodyVar::PotentialEnergy, Output, VarType::Real);
+        for (j, joint) in JOINTS.iter().enumerate() {
+            add(format!("{joint}.torque"), BodyVar::Torque(j), Input, VarType::Real);
+            add(format!("{joint}.angle0"), BodyVar::Q0(dof::HIP_L + j), Parameter, VarType::Real);
+            add(format!("{joint}.velocity0"), BodyVar::Qd0(dof::HIP_L + j), Parameter, VarType::Real);
+        }
+        add("pelvis.x0".into(), BodyVar::Q0(dof::PELVIS_X), Parameter, VarType::Real);
+        add("pelvis.y0".into(), BodyVar::Q0(dof::PELVIS_Y), Parameter, VarType::Real);
+        add("back.angle0".into(), BodyVar::Q0(dof::BACK), Parameter, VarType::Real);
+        add("ground.height".into(), BodyVar::GroundHeight, Parameter, VarType::Real);
+        add("solver.step".into(), BodyVar::SolverStep, Parameter, VarType::Real);
+        add("trunk_fixed".into(), BodyVar::TrunkFixed, Parameter, VarType::Boolean);
+        add("stops.enabled".into(), BodyVar::StopsEnabled, Parameter, VarType::Boolean);
+        number_by_type(&mut variables);
+        let interface = ModelInterface::from_variables("fmu-body (in process)", "body", variables)
+            .unwrap_or_else(|e| unreachable!("the body table has unique names: {e}"));
+        BodyCore {
+            name: instance_name.to_owned(),
+            interface,
+            table,
+            default_params: scenario.params,
+            default_q0: scenario.q0,
+            default_qd0: scenario.qd0,
+            params: scenario.params,
+            q0: scenario.q0,
+            qd0: scenario.qd0,
+            torque: [0.0; NJ],
+            body: None,
+            outputs: Outputs::default(),
+            outputs_current: false,
+        }
+    }
+
+    fn error(&self, call: &'static str, status: impl std::fmt::Display) -> SlaveError {
+        SlaveError {
+            instance: self.name.clone(),
+            call,
+            status: status.to_string(),
+        }
+    }
+
+    /// The running body (after [`Slave::initialize`]).
+    pub fn body(&self) -> Option<&Body> {
+        self.body.as_ref()
+    }
+}
+
+/// Value references per FMI type, 0-based in table order (as `fmi-export` numbers them).
+fn number_by_type(variables: &mut [VariableInfo]) {
+    let mut counters = [0u32; 5];
+    for v in variables {
+        let slot = v.var_type as usize;
+        v.value_reference = counters[slot];
+        counters[slot] += 1;
+    }
+}
+
+/// Maps (value reference, type) to a table index.
+fn table_index(interface: &ModelInterface, var_type: VarType, value_reference: u32) -> Option<usize> {
+    interface
+        .variables
+        .iter()
+        .position(|v| v.var_type == var_type && v.value_reference == value_reference)
+}
+
+impl Slave for BodyCore {
+    fn instance_name(&self) -> &str {
+        &self.name
+    }
+
+    fn interface(&self) -> &ModelInterface {
+        &self.interface
+    }
+
+    fn reset(&mut self) -> Result<(), SlaveError> {
+        self.params = self.default_params;
+        self.q0 = self.default_q0;
+        self.qd0 = self.default_qd0;
+        self.torque = [0.0; NJ];
+        self.body = None;
+        self.outputs_current = false;
+        Ok(())
+    }
+
+    fn set_start_values(&mut self, values: &[StartValue]) -> Result<(), SlaveError> {
+        for start in values {
+            let index = table_index(&self.interface, start.value.var_type(), start.value_reference)
+                .ok_or_else(|| self.error("set", format!("no {} variable with value reference {}", start.value.var_type(), start.value_reference)))?;
+            match (self.table[index], start.value) {
+                (BodyVar::Q0(i), Value::Real(v)) => self.q0[i] = v,
+                (BodyVar::Qd0(i), Value::Real(v)) => self.qd0[i] = v,
+                (BodyVar::GroundHeight, Value::Real(v)) => self.params.ground_height = v,
+                (BodyVar::SolverStep, Value::Real(v)) => self.params.solver.step = v,
+                (BodyVar::Torque(j), Value::Real(v)) => self.torque[j] = v,
+                (BodyVar::TrunkFixed, Value::Boolean(b)) => self.params.trunk_fixed = b,
+                (BodyVar::StopsEnabled, Value::Boolean(b)) => self.params.stops.enabled = b,
+                (var, value) => return Err(self.error("set", format!("{var:?} cannot be set to {value:?}"))),
+            }
+        }
+        Ok(())
+    }
+
+    fn initialize(&mut self, start_time: f64) -> Result<(), SlaveError> {
+        let model = BodyModel::new(self.params).map_err(|e| self.error("initialize", e))?;
+        let mut body = Body::new(model, start_time, self.q0, self.qd0);
+        body.torque = self.torque;
+        self.body = Some(body);
+        self.outputs_current = false;
+        Ok(())
+    }
+
+    fn get_real(&mut self, value_references: &[u32], values: &mut [f64]) -> Result<(), SlaveError> {
+        let Some(body) = self.body.as_mut() else {
+            return Err(self.error("get", "not initialised"));
+        };
+        if !self.outputs_current {
+            self.outputs = body.outputs();
+            self.outputs_current = true;
+        }
+        let o = &self.outputs;
+        for (&vr, out) in value_references.iter().zip(values.iter_mut()) {
+            // Real value references are the first entries of the table (Booleans come last).
+            let Some(&var) = self.table.get(vr as usize) else {
+                return Err(SlaveError {
+                    instance: self.name.clone(),
+                    call: "get",
+                    status: format!("no Real variable with value reference {vr}"),
+                });
+            };
+            *out = match var {
+                BodyVar::Angle(j) => o.angle[j],
+                BodyVar::Velocity(j) => o.velocity[j],
+                BodyVar::PassiveTorque(j) => o.passive_torque[j],
+                BodyVar::PelvisX => o.pelvis[0],
+                BodyVar::PelvisY => o.pelvis[1],
+                BodyVar::PelvisVx => o.pelvis_velocity[0],
+                BodyVar::PelvisVy => o.pelvis_velocity[1],
+                BodyVar::BackAngle => o.back_angle,
+                BodyVar::ComX => o.com[0],
+                BodyVar::ComY => o.com[1],
+                BodyVar::Grf(leg, axis) => o.grf[leg][axis],
+                BodyVar::Heel(leg, axis) => o.heel[leg][axis],
+                BodyVar::Toe(leg, axis) => o.toe[leg][axis],
+                BodyVar::KineticEnergy => o.kinetic_energy,
+                BodyVar::PotentialEnergy => o.potential_energy,
+                BodyVar::Torque(j) => body.torque[j],
+                BodyVar::Q0(i) => self.q0[i],
+                BodyVar::Qd0(i) => self.qd0[i],
+                BodyVar::GroundHeight => body.model.params.ground_height,
+                BodyVar::SolverStep => body.model.params.solver.step,
+                BodyVar::TrunkFixed | BodyVar::StopsEnabled => f64::NAN,
+            };
+        }
+        Ok(())
+    }
+
+    fn set_real(&mut self, value_references: &[u32], values: &[f64]) -> Result<(), SlaveError> {
+        let Some(body) = self.body.as_mut() else {
+            return Err(self.error("set", "not initialised"));
+        };
+        for (&vr, &value) in value_references.iter().zip(values) {
+            match self.table.get(vr as usize) {
+                Some(BodyVar::Torque(j)) => body.torque[*j] = value,
+                _ => {
+                    return Err(SlaveError {
+                        instance: self.name.clone(),
+                        call: "set",
+                        status: format!("Real value reference {vr} is not an input"),
+                    })
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn do_step(&mut self, _time: f64, step: f64) -> Result<(), SlaveError> {
+        let Some(body) = self.body.as_mut() else {
+            return Err(self.error("do_step", "not initialised"));
+        };
+        self.outputs_current = false;
+        body.step(step).map_err(|e| SlaveError {
+            instance: self.name.clone(),
+            call: "do_step",
+            status: e.to_string(),
+        })
+    }
+
+    fn terminate(&mut self) -> Result<(), SlaveError> {
+        Ok(())
+    }
+}
+
+/// A variable of the in-process controller.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum ControllerVar {
+    Angle(usize),
+    Velocity(usize),
+    Torque(usize),
+    Phase(usize),
+    ThetaRef(usize),
+    Stiffness(usize),
+    Damping(usize),
+    /// One of the 72 knot coordinates (flat index).
+    Knot(usize),
+    Frequency,
+    Coupling,
+    Convergence,
+    PhaseL0,
+    PhaseR0,
+    ThetaRef0(usize),
+    Stiffness0(usize),
+    Damping0(usize),
+}
+
+/// The controller core as a slave. Defaults: [`ControllerConfig::default`], as the FMU's.
+pub struct ControllerCore {
+    name: String,
+    interface: ModelInterface,
+    table: Vec<ControllerVar>,
+    config: ControllerConfig,
+    controller: Option<Controller>,
+    angles: [f64; JOINT_COUNT],
+    velocities: [f64; JOINT_COUNT],
+    torques: [f64; JOINT_COUNT],
+    torques_current: bool,
+}
+
+impl ControllerCore {
+    pub fn new(instance_name: &str) -> Self {
+        let mut table = Vec::new();
+        let mut variables = Vec::new();
+        let mut add = |name: String, var: ControllerVar, causality: Causality| {
+            table.push(var);
+            variables.push(variable(name, causality, VarType::Real, None));
+        };
+        use Causality::{Input, Output, Parameter};
+        for (j, joint) in JOINTS.iter().enumerate() {
+            add(format!("{joint}.angle"), ControllerVar::Angle(j), Input);
+            add(format!("{joint}.velocity"), ControllerVar::Velocity(j), Input);
+        }
+        for (j, joint) in JOINTS.iter().enumerate() {
+            add(format!("{joint}.torque"), ControllerVar::Torque(j), Output);
+            add(format!("{joint}.theta_ref"), ControllerVar::ThetaRef(j), Output);
+            add(format!("{joint}.stiffness"), ControllerVar::Stiffness(j), Output);
+            add(format!("{joint}.damping"), ControllerVar::Damping(j), Output);
+        }
+        add("phase_l".into(), ControllerVar::Phase(0), Output);
+        add("phase_r".into(), ControllerVar::Phase(1), Output);
+        for (i, name) in controller_params::names().iter().enumerate() {
+            add(name.clone(), ControllerVar::Knot(i), Parameter);
+        }
+        add("cpg.frequency".into(), ControllerVar::Frequency, Parameter);
+        add("cpg.coupling".into(), ControllerVar::Coupling, Parameter);
+        add("cpg.convergence".into(), ControllerVar::Convergence, Parameter);
+        add("cpg.phase_l0".into(), ControllerVar::PhaseL0, Parameter);
+        add("cpg.phase_r0".into(), ControllerVar::PhaseR0, Parameter);
+        for joint in Joint::ALL {
+            let j = joint.index();
+            add(format!("{}.theta_ref0", joint.name()), ControllerVar::ThetaRef0(j), Parameter);
+            add(format!("{}.stiffness0", joint.name()), ControllerVar::Stiffness0(j), Parameter);
+            add(format!("{}.damping0", joint.name()), ControllerVar::Damping0(j), Parameter);
+        }
+        number_by_type(&mut variables);
+        // Each torque depends directly on its own joint's angle and velocity (inputs 2j, 2j+1).
+        for v in variables.iter_mut() {
+            if let Some(j) = JOINTS.iter().position(|joint| v.name == format!("{joint}.torque")) {
+                v.output_dependencies = Some(Dependencies::Inputs(vec![2 * j, 2 * j + 1]));
+            }
+        }
+        let interface = ModelInterface::from_variables("fmu-controller (in process)", "controller", variables)
+            .unwrap_or_else(|e| unreachable!("the controller table has unique names: {e}"));
+        ControllerCore {
+            name: instance_name.to_owned(),
+            interface,
+            table,
+            config: ControllerConfig::default(),
+            controller: None,
+            angles: [0.0; JOINT_COUNT],
+            velocities: [0.0; JOINT_COUNT],
+            torques: [0.0; JOINT_COUNT],
+            torques_current: false,
+        }
+    }
+
+    fn error(&self, call: &'static str, status: impl std::fmt::Display) -> SlaveError {
+        SlaveError {
+            instance: self.name.clone(),
+            call,
+            status: status.to_string(),
+        }
+    }
+}
+
+impl Slave for ControllerCore {
+    fn instance_name(&self) -> &str {
+        &self.name
+    }
+
+    fn interface(&self) -> &ModelInterface {
+        &self.interface
+    }
+
+    fn reset(&mut self) -> Result<(), SlaveError> {
+        self.config = ControllerConfig::default();
+        self.controller = None;
+        self.angles = [0.0; JOINT_COUNT];
+        self.velocities = [0.0; JOINT_COUNT];
+        self.torques_current = false;
+        Ok(())
+    }
+
+    fn set_start_values(&mut self, values: &[StartValue]) -> Result<(), SlaveError> {
+        for start in values {
+            let Value::Real(v) = start.value else {
+                return Err(self.error("set", format!("{:?}: the controller has only Real variables", start.value)));
+            };
+            let Some(&var) = self.table.get(start.value_reference as usize) else {
+                return Err(self.error("set", format!("no Real variable with value reference {}", start.value_reference)));
+            };
+            let c = &mut self.config;
+            match var {
+                ControllerVar::Knot(i) => *c.params.value_mut(i) = v,
+                ControllerVar::Frequency => c.cpg.frequency_hz = v,
+                ControllerVar::Coupling => c.cpg.coupling = v,
+                ControllerVar::Convergence => c.cpg.convergence = v,
+                ControllerVar::PhaseL0 => c.cpg.phase_l0 = v,
+                ControllerVar::PhaseR0 => c.cpg.phase_r0 = v,
+                ControllerVar::ThetaRef0(j) => c.standing.theta_ref[j] = v,
+                ControllerVar::Stiffness0(j) => c.standing.stiffness[j] = v,
+                ControllerVar::Damping0(j) => c.standing.damping[j] = v,
+                ControllerVar::Angle(j) => self.angles[j] = v,
+                ControllerVar::Velocity(j) => self.velocities[j] = v,
+                other => return Err(self.error("set", format!("{other:?} is an output"))),
+            }
+        }
+        Ok(())
+    }
+
+    fn initialize(&mut self, _start_time: f64) -> Result<(), SlaveError> {
+        let controller = Controller::new(&self.config).map_err(|e| self.error("initialize", e))?;
+        self.controller = Some(controller);
+        self.torques_current = false;
+        Ok(())
+    }
+
+    fn get_real(&mut self, value_references: &[u32], values: &mut [f64]) -> Result<(), SlaveError> {
+        let Some(controller) = self.controller.as_ref() else {
+            return Err(self.error("get", "not initialised"));
+        };
+        if !self.torques_current {
+            self.torques = controller.torques(&self.angles, &self.velocities);
+            self.torques_current = true;
+        }
+        let mut references = None;
+        for (&vr, out) in value_references.iter().zip(values.iter_mut()) {
+            let Some(&var) = self.table.get(vr as usize) else {
+                return Err(SlaveError {
+                    instance: self.name.clone(),
+                    call: "get",
+                    status: format!("no Real variable with value reference {vr}"),
+                });
+            };
+            *out = match var {
+                ControllerVar::Angle(j) => self.angles[j],
+                ControllerVar::Velocity(j) => self.velocities[j],
+                ControllerVar::Torque(j) => self.torques[j],
+                ControllerVar::Phase(leg) => controller.phase(fmu_controller::cpg::Leg::ALL[leg]),
+                ControllerVar::ThetaRef(j) | ControllerVar::Stiffness(j) | ControllerVar::Damping(j) => {
+                    let r = references.get_or_insert_with(|| controller.references())[j];
+                    match var {
+                        ControllerVar::ThetaRef(_) => r.theta_ref,
+                        ControllerVar::Stiffness(_) => r.stiffness,
+                        _ => r.damping,
+                    }
+                }
+                ControllerVar::Knot(i) => self.config.params.as_flat()[i],
+                ControllerVar::Frequency => self.config.cpg.frequency_hz,
+                ControllerVar::Coupling => self.config.cpg.coupling,
+                ControllerVar::Convergence => self.config.cpg.convergence,
+                ControllerVar::PhaseL0 => self.config.cpg.phase_l0,
+                ControllerVar::PhaseR0 => self.config.cpg.phase_r0,
+                ControllerVar::ThetaRef0(j) => self.config.standing.theta_ref[j],
+                ControllerVar::Stiffness0(j) => self.config.standing.stiffness[j],
+                ControllerVar::Damping0(j) => self.config.standing.damping[j],
+            };
+        }
+        Ok(())
+    }
+
+    fn set_real(&mut self, value_references: &[u32], values: &[f64]) -> Result<(), SlaveError> {
+        for (&vr, &value) in value_references.iter().zip(values) {
+            match self.table.get(vr as usize) {
+                Some(ControllerVar::Angle(j)) => self.angles[*j] = value,
+                Some(ControllerVar::Velocity(j)) => self.velocities[*j] = value,
+                _ => {
+                    return Err(SlaveError {
+                        instance: self.name.clone(),
+                        call: "set",
+                        status: format!("Real value reference {vr} is not an input"),
+                    })
+                }
+            }
+        }
+        self.torques_current = false;
+        Ok(())
+    }
+
+    fn do_step(&mut self, _time: f64, step: f64) -> Result<(), SlaveError> {
+        let Some(controller) = self.controller.as_mut() else {
+            return Err(self.error("do_step", "not initialised"));
+        };
+        controller.step(step);
+        self.torques_current = false;
+        Ok(())
+    }
+
+    fn terminate(&mut self) -> Result<(), SlaveError> {
+        Ok(())
+    }
+}
+
+/// Names and bounds of the 72 optimised controller parameters, in flat order.
+pub fn controller_parameter_names() -> &'static [String] {
+    controller_params::names()
+}
+
+/// `(min, max)` of each optimised parameter, flat order.
+pub fn controller_parameter_bounds() -> Vec<(f64, f64)> {
+    controller_params::bounds().to_vec()
+}
+
+/// The default (Winter-derived) controller parameters, flat order.
+pub fn default_controller_parameters() -> Vec<f64> {
+    ControllerParams::default().as_flat().to_vec()
+}
+
+/// The in-process body and controller as slaves, in the order of a system whose instances
+/// are named `body` and `controller` (sorted by name).
+pub fn walking_slaves() -> Vec<Box<dyn Slave>> {
+    vec![Box::new(BodyCore::new("body")), Box::new(ControllerCore::new("controller"))]
+}
+
+/// Their interfaces, for [`crate::system::resolve`].
+pub fn walking_interfaces() -> Vec<ModelInterface> {
+    vec![
+        BodyCore::new("body").interface().clone(),
+        ControllerCore::new("controller").interface().clone(),
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scoring::StopReason;
+    use crate::system::{resolve, SystemDescription};
+    use crate::walking::WalkingEvaluator;
+
+    fn walking_evaluator(stop_time: f64) -> WalkingEvaluator {
+        let mut description = SystemDescription::default_walking(std::path::Path::new("unused"));
+        description.stop_time = stop_time;
+        let system = resolve(&description, walking_interfaces()).expect("resolve against the cores");
+        assert!(system.warnings.is_empty(), "{:?}", system.warnings);
+        WalkingEvaluator::new(&system, walking_slaves(), controller_parameter_names()).expect("evaluator")
+    }
+
+    #[test]
+    fn default_gait_runs_and_is_scored() {
+        let mut evaluator = walking_evaluator(1.0);
+        let outcome = evaluator.evaluate(&default_controller_parameters()).expect("run");
+        eprintln!("{outcome:?}");
+        assert!(outcome.metrics.time > 0.0);
+        assert!(outcome.metrics.torque_active > 0.0);
+        assert_eq!(outcome.fitness, evaluator.fitness.score(&outcome.metrics));
+        // Re-running with the same parameters gives the same result (reset restores everything).
+        let again = evaluator.evaluate(&default_controller_parameters()).expect("run again");
+        assert_eq!(outcome, again);
+        if outcome.stop == StopReason::Completed {
+            assert!((outcome.metrics.time - 1.0).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn exchange_plan_reads_body_then_controller() {
+        let description = SystemDescription::default_walking(std::path::Path::new("unused"));
+        let system = resolve(&description, walking_interfaces()).expect("resolve");
+        let transfers = crate::master::plan_exchange(&system).expect("plan");
+        assert_eq!(transfers.len(), 2);
+        let (body, controller) = (system.fmu_index("body").expect("body"), system.fmu_index("controller").expect("controller"));
+        assert_eq!((transfers[0].from, transfers[0].to, transfers[0].from_refs.len()), (body, controller, 12));
+        assert_eq!((transfers[1].from, transfers[1].to, transfers[1].from_refs.len()), (controller, body, 6));
+    }
+}

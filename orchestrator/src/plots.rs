@@ -1,0 +1,485 @@
+//! PNG plots (plotters) and a self-contained HTML animation of recorded runs: joint angles
+//! (report Figs 3-5), joint angles against Winter's normative gait, θref/k/b per joint
+//! (Figs 9-10), stick-figure snapshots (Fig 8) and fitness curves (Fig 7).
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use crate::error::Error;
+use crate::record::Recorder;
+use crate::scoring::JOINTS;
+
+const LEFT_COLOR: RGBColor = RGBColor(31, 119, 180);
+const RIGHT_COLOR: RGBColor = RGBColor(214, 39, 40);
+const REFERENCE_COLOR: RGBColor = RGBColor(90, 90, 90);
+
+fn plot_error(path: &Path) -> impl Fn(String) -> Error + '_ {
+    move |message| Error::Plot {
+        path: path.to_owned(),
+        message,
+    }
+}
+
+/// One line of a panel.
+pub struct Line<'a> {
+    pub label: String,
+    pub x: &'a [f64],
+    pub y: Vec<f64>,
+    pub color: RGBColor,
+    pub dashed: bool,
+}
+
+/// One panel of a figure.
+pub struct Panel<'a> {
+    pub title: String,
+    pub x_label: String,
+    pub y_label: String,
+    pub lines: Vec<Line<'a>>,
+}
+
+fn range_of<'a>(values: impl Iterator<Item = &'a f64>) -> (f64, f64) {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for &v in values {
+        if v.is_finite() {
+            lo = lo.min(v);
+            hi = hi.max(v);
+        }
+    }
+    if !lo.is_finite() {
+        return (0.0, 1.0);
+    }
+    if hi - lo < 1e-9 {
+        return (lo - 0.5, hi + 0.5);
+    }
+    let pad = 0.05 * (hi - lo);
+    (lo - pad, hi + pad)
+}
+
+fn draw_panel(area: &DrawingArea<BitMapBackend<'_>, Shift>, panel: &Panel<'_>) -> Result<(), String> {
+    let (x0, x1) = range_of(panel.lines.iter().flat_map(|l| l.x.iter()));
+    let (y0, y1) = range_of(panel.lines.iter().flat_map(|l| l.y.iter()));
+    let mut chart = ChartBuilder::on(area)
+        .caption(&panel.title, ("sans-serif", 18))
+        .margin(8)
+        .x_label_area_size(32)
+        .y_label_area_size(56)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(|e| e.to_string())?;
+    chart
+        .configure_mesh()
+        .x_desc(&panel.x_label)
+        .y_desc(&panel.y_label)
+        .light_line_style(WHITE)
+        .draw()
+        .map_err(|e| e.to_string())?;
+    for line in &panel.lines {
+        let points: Vec<(f64, f64)> = line
+            .x
+            .iter()
+            .zip(&line.y)
+            .filter(|(x, y)| x.is_finite() && y.is_finite())
+            .map(|(&x, &y)| (x, y))
+            .collect();
+        let color = line.color;
+        let style = ShapeStyle::from(&color).stroke_width(2);
+        let series = if line.dashed {
+            // Draw every other short segment: a dashed reference curve.
+            let dashes: Vec<Vec<(f64, f64)>> = points.chunks(4).step_by(2).map(<[(f64, f64)]>::to_vec).collect();
+            chart
+                .draw_series(dashes.into_iter().map(move |d| PathElement::new(d, style)))
+                .map_err(|e| e.to_string())?
+        } else {
+            chart
+                .draw_series(std::iter::once(PathElement::new(points, style)))
+                .map_err(|e| e.to_string())?
+        };
+        series
+            .label(line.label.clone())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], ShapeStyle::from(&color).stroke_width(2)));
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()
+        .map_err(|e| e.to_string())?;
+    Ok(())
+}
+
+/// Draws `panels` in a grid of `rows` × `columns` into a PNG.
+pub fn draw_figure(path: &Path, title: &str, rows: usize, columns: usize, panels: &[Panel<'_>]) -> Result<(), Error> {
+    let to_error = plot_error(path);
+    let size = (520 * columns as u32, 300 * rows as u32 + 40);
+    let root = BitMapBackend::new(path, size).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| to_error(e.to_string()))?;
+    let root = root
+        .titled(title, ("sans-serif", 24))
+        .map_err(|e| to_error(e.to_string()))?;
+    let areas = root.split_evenly((rows, columns));
+    for (area, panel) in areas.iter().zip(panels) {
+        draw_panel(area, panel).map_err(&to_error)?;
+    }
+    root.present().map_err(|e| to_error(e.to_string()))?;
+    Ok(())
+}
+
+fn series(recorder: &Recorder, column: &str) -> Result<Vec<f64>, Error> {
+    recorder
+        .series(column)
+        .ok_or_else(|| Error::Usage(format!("the recording has no column {column:?} (needed for the plots)")))
+}
+
+/// Joint angles of both legs over time, one panel per joint type (report Figs 3-5).
+pub fn joint_angles(path: &Path, title: &str, recorder: &Recorder, normative: Option<&NormativeOverlay>) -> Result<(), Error> {
+    let time = recorder.times();
+    let mut panels = Vec::new();
+    for (j, joint) in ["hip", "knee", "ankle"].iter().enumerate() {
+        let mut lines = vec![
+            Line {
+                label: "left".into(),
+                x: &time,
+                y: series(recorder, &format!("{joint}_l.angle"))?,
+                color: LEFT_COLOR,
+                dashed: false,
+            },
+            Line {
+                label: "right".into(),
+                x: &time,
+                y: series(recorder, &format!("{joint}_r.angle"))?,
+                color: RIGHT_COLOR,
+                dashed: false,
+            },
+        ];
+        if let Some(overlay) = normative {
+            lines.push(Line {
+                label: "Winter (right)".into(),
+                x: &time,
+                y: overlay.curve(j, &time),
+                color: REFERENCE_COLOR,
+                dashed: true,
+            });
+        }
+        panels.push(Panel {
+            title: format!("{joint} angle"),
+            x_label: "time (s)".into(),
+            y_label: "angle (rad)".into(),
+            lines,
+        });
+    }
+    draw_figure(path, title, 3, 1, &panels)
+}
+
+/// θref, stiffness and damping of each joint over time, both legs (report Figs 9-10).
+pub fn impedance(path: &Path, title: &str, recorder: &Recorder, time_window: Option<(f64, f64)>) -> Result<(), Error> {
+    let all_times = recorder.times();
+    let keep: Vec<usize> = (0..all_times.len())
+        .filter(|&i| time_window.is_none_or(|(a, b)| all_times[i] >= a && all_times[i] <= b))
+        .collect();
+    let time: Vec<f64> = keep.iter().map(|&i| all_times[i]).collect();
+    let pick = |values: Vec<f64>| keep.iter().map(|&i| values[i]).collect::<Vec<f64>>();
+    let mut panels = Vec::new();
+    for joint in ["hip", "knee", "ankle"] {
+        for (quantity, label) in [
+            ("theta_ref", "θref (rad)"),
+            ("stiffness", "k (N·m/rad)"),
+            ("damping", "b (N·m·s/rad)"),
+        ] {
+            let mut lines = Vec::new();
+            for (side, color) in [("l", LEFT_COLOR), ("r", RIGHT_COLOR)] {
+                lines.push(Line {
+                    label: if side == "l" { "left".into() } else { "right".into() },
+                    x: &time,
+                    y: pick(series(recorder, &format!("{joint}_{side}.{quantity}"))?),
+                    color,
+                    dashed: false,
+                });
+            }
+            if quantity == "theta_ref" {
+                lines.push(Line {
+                    label: "right angle".into(),
+                    x: &time,
+                    y: pick(series(recorder, &format!("{joint}_r.angle"))?),
+                    color: REFERENCE_COLOR,
+                    dashed: true,
+                });
+            }
+            panels.push(Panel {
+                title: format!("{joint} {quantity}"),
+                x_label: "time (s)".into(),
+                y_label: label.into(),
+                lines,
+            });
+        }
+    }
+    draw_figure(path, title, 3, 3, &panels)
+}
+
+/// A fitness-history plot: one panel per column group (best and mean per iteration).
+pub fn fitness_curves(path: &Path, iterations: &[f64], curves: &[(String, Vec<f64>, Vec<f64>)]) -> Result<(), Error> {
+    let panels: Vec<Panel<'_>> = curves
+        .iter()
+        .map(|(name, best, mean)| Panel {
+            title: name.clone(),
+            x_label: "iteration".into(),
+            y_label: name.clone(),
+            lines: vec![
+                Line {
+                    label: "best".into(),
+                    x: iterations,
+                    y: best.clone(),
+                    color: RIGHT_COLOR,
+                    dashed: false,
+                },
+                Line {
+                    label: "mean".into(),
+                    x: iterations,
+                    y: mean.clone(),
+                    color: LEFT_COLOR,
+                    dashed: false,
+                },
+            ],
+        })
+        .collect();
+    let columns = panels.len().clamp(1, 2);
+    let rows = panels.len().div_ceil(columns).max(1);
+    draw_figure(path, "fitness over iterations", rows, columns, &panels)
+}
+
+/// Winter's normative right-leg gait cycle, repeated at the simulated gait period and
+/// aligned on the simulated right heel strike.
+pub struct NormativeOverlay {
+    /// Gait cycle fraction in [0, 1] and hip, knee, ankle angles (rad, our conventions).
+    cycle: Vec<f64>,
+    angles: [Vec<f64>; 3],
+    /// Gait period of the simulation (s).
+    pub period: f64,
+    /// Time of a right heel strike (s): cycle fraction 0.
+    pub heel_strike: f64,
+}
+
+impl NormativeOverlay {
+    /// Reads `winter2009_gait_cycle.csv` (hip flexion, knee flexion, ankle dorsiflexion, in
+    /// degrees, over one stride from heel strike). Knee flexion is positive there and
+    /// negative in our model, so it is negated.
+    pub fn load(data_dir: &Path, period: f64, heel_strike: f64) -> Result<Self, Error> {
+        let path = data_dir.join("winter2009_gait_cycle.csv");
+        let text = std::fs::read_to_string(&path).map_err(|e| Error::io(format!("reading {}", path.display()), e))?;
+        let mut cycle = Vec::new();
+        let mut angles: [Vec<f64>; 3] = Default::default();
+        for (number, line) in text.lines().enumerate() {
+            let line = line.trim();
+            if line.is_empty() || line.starts_with('#') || line.starts_with("gait_cycle_pct") {
+                continue;
+            }
+            let fields: Result<Vec<f64>, _> = line.split(',').map(|f| f.trim().parse::<f64>()).collect();
+            let fields = fields.ok().filter(|f| f.len() == 4).ok_or_else(|| Error::Usage(format!(
+                "{} line {}: expected 4 numbers (cycle %, hip, knee, ankle in degrees)",
+                path.display(),
+                number + 1
+            )))?;
+            cycle.push(fields[0] / 100.0);
+            angles[0].push(fields[1].to_radians());
+            angles[1].push(-fields[2].to_radians());
+            angles[2].push(fields[3].to_radians());
+        }
+        if cycle.len() < 2 {
+            return Err(Error::Usage(format!("{}: fewer than two rows", path.display())));
+        }
+        Ok(NormativeOverlay {
+            cycle,
+            angles,
+            period,
+            heel_strike,
+        })
+    }
+
+    /// The normative angle of joint type `joint` (0 hip, 1 knee, 2 ankle) at `times`.
+    pub fn curve(&self, joint: usize, times: &[f64]) -> Vec<f64> {
+        times
+            .iter()
+            .map(|&t| {
+                let fraction = ((t - self.heel_strike) / self.period).rem_euclid(1.0);
+                interpolate(&self.cycle, &self.angles[joint], fraction)
+            })
+            .collect()
+    }
+}
+
+fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> f64 {
+    let i = xs.partition_point(|&v| v <= x).clamp(1, xs.len() - 1);
+    let (x0, x1, y0, y1) = (xs[i - 1], xs[i], ys[i - 1], ys[i]);
+    if x1 > x0 {
+        y0 + (y1 - y0) * ((x - x0) / (x1 - x0)).clamp(0.0, 1.0)
+    } else {
+        y0
+    }
+}
+
+/// The first time after `after` (s) when the right foot's vertical ground force rises
+/// through `threshold` (N): a right heel strike.
+pub fn first_heel_strike(recorder: &Recorder, after: f64, threshold: f64) -> Option<f64> {
+    let time = recorder.times();
+    let force = recorder.series("grf_r.y")?;
+    (1..time.len()).find(|&i| time[i] > after && force[i - 1] < threshold && force[i] >= threshold).map(|i| time[i])
+}
+
+/// Segment end points of one stick figure (m): trunk top, hip, and per leg knee, ankle,
+/// heel, toe.
+#[derive(Debug, Clone, Copy)]
+pub struct Pose {
+    pub time: f64,
+    pub head: (f64, f64),
+    pub hip: (f64, f64),
+    /// Per leg (left, right): knee, ankle, heel, toe.
+    pub legs: [[(f64, f64); 4]; 2],
+}
+
+/// Poses at every `interval` seconds, by forward kinematics of `fmu-body`'s core (default
+/// segment lengths) from the recorded pelvis position, back angle and joint angles.
+pub fn poses(recorder: &Recorder, interval: f64) -> Result<Vec<Pose>, Error> {
+    let time = recorder.times();
+    let mut columns = vec![series(recorder, "pelvis.x")?, series(recorder, "pelvis.y")?, series(recorder, "back.angle")?];
+    for joint in JOINTS {
+        columns.push(series(recorder, &format!("{joint}.angle"))?);
+    }
+    let model = fmu_body::BodyModel::new(fmu_body::BodyParams::default())
+        .map_err(|e| Error::Usage(format!("default body parameters refused: {e}")))?;
+    let trunk_length = 2.0 * model.params.segments.trunk.com_y;
+    let mut poses = Vec::new();
+    let mut next = time.first().copied().unwrap_or(0.0);
+    for (i, &t) in time.iter().enumerate() {
+        if t + 1e-9 < next {
+            continue;
+        }
+        next += interval;
+        let q: [f64; fmu_body::NQ] = std::array::from_fn(|k| columns[k][i]);
+        if q.iter().any(|v| !v.is_finite()) {
+            break;
+        }
+        let kin = fmu_body::dynamics::kinematics(&model, &q.into(), &[0.0; fmu_body::NQ].into());
+        let hip = (kin.pelvis.x, kin.pelvis.y);
+        let back = q[fmu_body::dof::BACK];
+        let head = (hip.0 - trunk_length * back.sin(), hip.1 + trunk_length * back.cos());
+        let legs = std::array::from_fn(|leg| {
+            let l = &kin.legs[leg];
+            let heel = kin.contact_position(leg, 0);
+            let toe = kin.contact_position(leg, 1);
+            [(l.knee.x, l.knee.y), (l.ankle.x, l.ankle.y), (heel.x, heel.y), (toe.x, toe.y)]
+        });
+        poses.push(Pose { time: t, head, hip, legs });
+    }
+    Ok(poses)
+}
+
+fn pose_segments(pose: &Pose) -> Vec<(usize, Vec<(f64, f64)>)> {
+    let mut segments = vec![(2, vec![pose.hip, pose.head])];
+    for (leg, points) in pose.legs.iter().enumerate() {
+        let [knee, ankle, heel, toe] = *points;
+        segments.push((leg, vec![pose.hip, knee, ankle, heel, toe, ankle]));
+    }
+    segments
+}
+
+/// Stick-figure snapshots (report Fig 8) side by side along the walking direction.
+pub fn stick_figures(path: &Path, title: &str, poses: &[Pose], ground_height: f64) -> Result<(), Error> {
+    let to_error = plot_error(path);
+    let xs = poses.iter().flat_map(|p| p.legs.iter().flatten().map(|q| q.0).chain([p.head.0, p.hip.0]));
+    let (x0, x1) = range_of(xs.collect::<Vec<_>>().iter());
+    let (y0, y1) = (ground_height - 0.1, poses.iter().map(|p| p.head.1).fold(ground_height + 1.0, f64::max) + 0.1);
+    // Equal scales on both axes.
+    let height_px = 420u32;
+    let width_px = ((x1 - x0) / (y1 - y0) * f64::from(height_px)).clamp(400.0, 6000.0) as u32;
+    let root = BitMapBackend::new(path, (width_px + 80, height_px + 80)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| to_error(e.to_string()))?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 20))
+        .margin(10)
+        .x_label_area_size(30)
+        .y_label_area_size(40)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(|e| to_error(e.to_string()))?;
+    chart
+        .configure_mesh()
+        .x_desc("x (m)")
+        .y_desc("y (m)")
+        .disable_mesh()
+        .draw()
+        .map_err(|e| to_error(e.to_string()))?;
+    chart
+        .draw_series(std::iter::once(PathElement::new(vec![(x0, ground_height), (x1, ground_height)], BLACK)))
+        .map_err(|e| to_error(e.to_string()))?;
+    let colors = [LEFT_COLOR, RIGHT_COLOR, REFERENCE_COLOR];
+    for pose in poses {
+        for (which, points) in pose_segments(pose) {
+            chart
+                .draw_series(std::iter::once(PathElement::new(points, ShapeStyle::from(&colors[which]).stroke_width(2))))
+                .map_err(|e| to_error(e.to_string()))?;
+        }
+    }
+    root.present().map_err(|e| to_error(e.to_string()))?;
+    Ok(())
+}
+
+/// A self-contained HTML page (inline SVG + JavaScript, no network) that animates `poses`.
+pub fn animation_html(path: &Path, title: &str, poses: &[Pose], ground_height: f64) -> Result<(), Error> {
+    let mut frames = String::from("[");
+    for (i, pose) in poses.iter().enumerate() {
+        if i > 0 {
+            frames.push(',');
+        }
+        let mut segments = String::new();
+        for (k, (which, points)) in pose_segments(pose).into_iter().enumerate() {
+            if k > 0 {
+                segments.push(',');
+            }
+            let coordinates: Vec<String> = points.iter().map(|(x, y)| format!("[{x:.4},{y:.4}]")).collect();
+            let _ = write!(segments, "[{which},[{}]]", coordinates.join(","));
+        }
+        let _ = write!(frames, "{{\"t\":{:.4},\"s\":[{segments}]}}", pose.time);
+    }
+    frames.push(']');
+    let html = format!(
+        r##"<!DOCTYPE html>
+<html><head><meta charset="utf-8"><title>{title}</title>
+<style>body{{font-family:sans-serif;margin:1em}} svg{{border:1px solid #ccc;background:#fff}}</style></head>
+<body><h3>{title}</h3>
+<div><button id="play">pause</button> t = <span id="time">0</span> s</div>
+<svg id="view" width="900" height="420" viewBox="0 0 900 420"></svg>
+<script>
+const frames = {frames};
+const ground = {ground_height};
+const colors = ["#1f77b4", "#d62728", "#5a5a5a"];
+const svg = document.getElementById("view");
+const scale = 220, view = 900;
+let index = 0, playing = true;
+function draw() {{
+  const f = frames[index];
+  const hip = f.s[0][1][0];
+  const cx = hip[0];
+  const X = x => view / 2 + (x - cx) * scale, Y = y => 400 - (y - ground) * scale;
+  let out = `<line x1="0" y1="${{Y(ground)}}" x2="${{view}}" y2="${{Y(ground)}}" stroke="black"/>`;
+  for (let m = Math.ceil(cx - 2.5); m <= cx + 2.5; m += 0.5)
+    out += `<line x1="${{X(m)}}" y1="${{Y(ground)}}" x2="${{X(m)}}" y2="${{Y(ground) + 8}}" stroke="black"/>`;
+  for (const [which, points] of f.s)
+    out += `<polyline fill="none" stroke-width="4" stroke="${{colors[which]}}" points="${{points.map(p => X(p[0]) + "," + Y(p[1])).join(" ")}}"/>`;
+  svg.innerHTML = out;
+  document.getElementById("time").textContent = f.t.toFixed(2);
+}}
+document.getElementById("play").onclick = () => {{ playing = !playing; document.getElementById("play").textContent = playing ? "pause" : "play"; }};
+const interval = frames.length > 1 ? (frames[1].t - frames[0].t) * 1000 : 100;
+setInterval(() => {{ if (playing && frames.length) {{ draw(); index = (index + 1) % frames.length; }} }}, interval);
+if (frames.length) draw();
+</script></body></html>
+"##
+    );
+    std::fs::write(path, html).map_err(|e| Error::io(format!("writing {}", path.display()), e))
+}
+
+/// `dir/name`, for the plot file names.
+pub fn output_path(dir: &Path, name: &str) -> PathBuf {
+    dir.join(name)
+}

@@ -1,0 +1,294 @@
+//! The validation scenarios of SPEC 5, each a system description plus its plots.
+//!
+//! * `swing`, `impact`, `slide`: the body FMU alone (no controller, torque inputs left at
+//!   0), trunk fixed, start values from `fmu_body::scenario` (the body helper's source of
+//!   truth, also written to notes/body-scenarios.md), 10 s; plot: joint angles (Figs 3-5).
+//! * `walk`: the default walking system, optionally with controller parameters; plots:
+//!   joint angles with Winter's normative curves, θref/k/b per joint (whole run and first
+//!   2 s, Figs 9-10), stick figures every 0.1 s (Fig 8), and an HTML animation.
+
+use std::path::{Path, PathBuf};
+
+use crate::error::Error;
+use crate::plots;
+use crate::simulate::{controller_parameters_from_json, simulate, Simulation};
+use crate::slave::Value;
+use crate::system::{load_and_resolve, FmuEntry, ResolvedSystem, SystemDescription};
+
+/// Which scenario.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ScenarioKind {
+    /// SPEC 5.1 passive swing.
+    Swing,
+    /// SPEC 5.2 ground impact.
+    Impact,
+    /// SPEC 5.3 ground sliding.
+    Slide,
+    /// SPEC 5.4 walking with the controller.
+    Walk,
+}
+
+impl ScenarioKind {
+    pub fn name(self) -> &'static str {
+        match self {
+            ScenarioKind::Swing => "swing",
+            ScenarioKind::Impact => "impact",
+            ScenarioKind::Slide => "slide",
+            ScenarioKind::Walk => "walk",
+        }
+    }
+
+    fn title(self) -> &'static str {
+        match self {
+            ScenarioKind::Swing => "passive swing (trunk fixed, no ground contact)",
+            ScenarioKind::Impact => "ground impact (trunk fixed, hips +π/4)",
+            ScenarioKind::Slide => "ground sliding (trunk fixed, lower ground)",
+            ScenarioKind::Walk => "walking with the impedance controller",
+        }
+    }
+}
+
+/// The system of a passive scenario: the body FMU alone with the scenario's start values.
+pub fn passive_description(kind: ScenarioKind, fmu_dir: &Path) -> SystemDescription {
+    let scenario = match kind {
+        ScenarioKind::Swing | ScenarioKind::Walk => fmu_body::scenario::swing(),
+        ScenarioKind::Impact => fmu_body::scenario::impact(),
+        ScenarioKind::Slide => fmu_body::scenario::slide(),
+    };
+    let mut parameters = toml::Table::new();
+    parameters.insert("trunk_fixed".into(), toml::Value::Boolean(scenario.params.trunk_fixed));
+    parameters.insert("stops.enabled".into(), toml::Value::Boolean(scenario.params.stops.enabled));
+    parameters.insert("ground.height".into(), toml::Value::Float(scenario.params.ground_height));
+    parameters.insert("pelvis.y0".into(), toml::Value::Float(scenario.q0[fmu_body::dof::PELVIS_Y]));
+    for (j, joint) in crate::scoring::JOINTS.iter().enumerate() {
+        parameters.insert(format!("{joint}.angle0"), toml::Value::Float(scenario.q0[fmu_body::dof::HIP_L + j]));
+    }
+    let mut fmu = std::collections::BTreeMap::new();
+    fmu.insert(
+        "body".to_owned(),
+        FmuEntry {
+            path: fmu_dir.join("body.fmu"),
+            parameters,
+        },
+    );
+    SystemDescription {
+        step: 1e-3,
+        stop_time: 10.0,
+        start_time: 0.0,
+        fmu,
+        connect_by_name: false,
+        connection: Vec::new(),
+        record: None,
+        walking: None,
+    }
+}
+
+/// Options of a scenario run.
+#[derive(Debug, Clone)]
+pub struct ScenarioOptions {
+    pub fmu_dir: PathBuf,
+    /// Winter's data; `None`: plots without the normative overlay.
+    pub data_dir: Option<PathBuf>,
+    pub out_dir: PathBuf,
+    /// Controller parameter JSON (walk only).
+    pub params: Option<PathBuf>,
+    pub step: Option<f64>,
+    pub stop_time: Option<f64>,
+}
+
+/// What a scenario run produced.
+pub struct ScenarioReport {
+    pub simulation: Simulation,
+    pub files: Vec<PathBuf>,
+    pub warnings: Vec<String>,
+}
+
+/// Runs a scenario, writes `<out_dir>/<name>.csv` and its plots.
+pub fn run(kind: ScenarioKind, options: &ScenarioOptions) -> Result<ScenarioReport, Error> {
+    let mut description = match kind {
+        ScenarioKind::Walk => SystemDescription::default_walking(&options.fmu_dir),
+        passive => passive_description(passive, &options.fmu_dir),
+    };
+    if let Some(step) = options.step {
+        description.step = step;
+    }
+    if let Some(stop) = options.stop_time {
+        description.stop_time = stop;
+    }
+    let mut system = load_and_resolve(&description)?;
+    // The passive scenarios leave the torque inputs unconnected on purpose.
+    let mut warnings: Vec<String> = system
+        .warnings
+        .iter()
+        .filter(|w| kind == ScenarioKind::Walk || !w.contains(".torque"))
+        .cloned()
+        .collect();
+    if let (ScenarioKind::Walk, Some(path)) = (kind, &options.params) {
+        let controller = system.walking.map(|r| r.controller).unwrap_or(1);
+        let values = controller_parameters_from_json(path, &system, controller)?;
+        system.fmus[controller].start_values.extend(values);
+    } else if options.params.is_some() {
+        return Err(Error::Usage("--params applies to the walk scenario only".into()));
+    }
+    std::fs::create_dir_all(&options.out_dir)
+        .map_err(|e| Error::io(format!("creating {}", options.out_dir.display()), e))?;
+
+    let simulation = simulate(&system)?;
+    let name = kind.name();
+    let mut files = Vec::new();
+    let csv = options.out_dir.join(format!("{name}.csv"));
+    simulation
+        .recorder
+        .write_csv(&csv)
+        .map_err(|e| Error::io(format!("writing {}", csv.display()), e))?;
+    files.push(csv);
+
+    let recorder = &simulation.recorder;
+    let title = format!("{name}: {}", kind.title());
+    match kind {
+        ScenarioKind::Walk => {
+            let overlay = match &options.data_dir {
+                None => {
+                    warnings.push("no reference data directory found: joint angles are plotted without Winter's curves (use --data-dir)".into());
+                    None
+                }
+                Some(dir) => {
+                    let period = 1.0 / gait_frequency(&system);
+                    let heel_strike = plots::first_heel_strike(recorder, 1.0, 50.0).unwrap_or_else(|| {
+                        warnings.push("no right heel strike found after 1 s: Winter's curves start at t = 0".into());
+                        0.0
+                    });
+                    match plots::NormativeOverlay::load(dir, period, heel_strike) {
+                        Ok(overlay) => Some(overlay),
+                        Err(e) => {
+                            warnings.push(format!("{e}: joint angles are plotted without Winter's curves"));
+                            None
+                        }
+                    }
+                }
+            };
+            let path = options.out_dir.join("walk_joint_angles.png");
+            plots::joint_angles(&path, &title, recorder, overlay.as_ref())?;
+            files.push(path);
+            let path = options.out_dir.join("walk_impedance.png");
+            plots::impedance(&path, "θref, stiffness and damping per joint", recorder, None)?;
+            files.push(path);
+            let path = options.out_dir.join("walk_impedance_start.png");
+            plots::impedance(&path, "start of the run: θref, stiffness and damping", recorder, Some((0.0, 2.0)))?;
+            files.push(path);
+            let poses = plots::poses(recorder, 0.1)?;
+            let ground = ground_height(&system);
+            let path = options.out_dir.join("walk_stick_figures.png");
+            plots::stick_figures(&path, "snapshots every 0.1 s", &poses, ground)?;
+            files.push(path);
+            let path = options.out_dir.join("walk_animation.html");
+            let frames = plots::poses(recorder, 0.02)?;
+            plots::animation_html(&path, &title, &frames, ground)?;
+            files.push(path);
+        }
+        _ => {
+            let path = options.out_dir.join(format!("{name}_joint_angles.png"));
+            plots::joint_angles(&path, &title, recorder, None)?;
+            files.push(path);
+        }
+    }
+    Ok(ScenarioReport {
+        simulation,
+        files,
+        warnings,
+    })
+}
+
+/// A Real start value of `instance.variable`: the system's value if set, else the model
+/// description's start, else `fallback`.
+fn real_start(system: &ResolvedSystem, instance: &str, variable: &str, fallback: f64) -> f64 {
+    let Some(index) = system.fmu_index(instance) else { return fallback };
+    let fmu = &system.fmus[index];
+    let Some(v) = fmu.interface.variable(variable) else { return fallback };
+    let set = fmu
+        .start_values
+        .iter()
+        .rev()
+        .find(|s| s.value_reference == v.value_reference && s.value.var_type() == v.var_type);
+    match set {
+        Some(s) => match s.value {
+            Value::Real(x) => x,
+            _ => fallback,
+        },
+        None => v.start.as_deref().and_then(|s| s.parse().ok()).unwrap_or(fallback),
+    }
+}
+
+fn gait_frequency(system: &ResolvedSystem) -> f64 {
+    let instance = system
+        .walking
+        .map(|r| system.fmus[r.controller].name.clone())
+        .unwrap_or_else(|| "controller".into());
+    let f = real_start(system, &instance, "cpg.frequency", 1.0);
+    if f > 0.0 {
+        f
+    } else {
+        1.0
+    }
+}
+
+fn ground_height(system: &ResolvedSystem) -> f64 {
+    let instance = system
+        .walking
+        .map(|r| system.fmus[r.body].name.clone())
+        .unwrap_or_else(|| "body".into());
+    real_start(system, &instance, "ground.height", 0.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::monolithic;
+    use crate::simulate::simulate_with;
+    use crate::system::resolve;
+
+    /// The walking plots from an in-process run (no FMUs needed).
+    #[test]
+    fn walking_plots_from_an_in_process_run() {
+        let mut description = SystemDescription::default_walking(Path::new("unused"));
+        description.stop_time = 1.2;
+        let system = resolve(&description, monolithic::walking_interfaces()).expect("resolve");
+        let simulation = simulate_with(&system, monolithic::walking_slaves()).expect("run");
+        let recorder = &simulation.recorder;
+        assert_eq!(recorder.len(), 1201);
+        let dir = tempfile::tempdir().expect("tempdir");
+        let overlay = crate::locate::default_data_dir()
+            .map(|d| plots::NormativeOverlay::load(&d, 1.0, 0.0).expect("Winter data"));
+        let out = |name: &str| dir.path().join(name);
+        plots::joint_angles(&out("angles.png"), "walk", recorder, overlay.as_ref()).expect("angles");
+        plots::impedance(&out("impedance.png"), "impedance", recorder, Some((0.0, 1.0))).expect("impedance");
+        let poses = plots::poses(recorder, 0.1).expect("poses");
+        assert_eq!(poses.len(), 13);
+        plots::stick_figures(&out("sticks.png"), "sticks", &poses, 0.0).expect("sticks");
+        plots::animation_html(&out("anim.html"), "anim", &poses, 0.0).expect("html");
+        for name in ["angles.png", "impedance.png", "sticks.png", "anim.html"] {
+            let size = std::fs::metadata(out(name)).map(|m| m.len()).unwrap_or(0);
+            assert!(size > 1000, "{name}: {size} bytes");
+        }
+        // The stick figure's heel matches the body's own heel output at t = 0.
+        let heel_x = recorder.series("heel_l.x").expect("heel");
+        assert!((poses[0].legs[0][2].0 - heel_x[0]).abs() < 1e-9);
+    }
+
+    #[test]
+    fn normative_overlay_wraps_and_negates_knee() {
+        let Some(dir) = crate::locate::default_data_dir() else {
+            eprintln!("no shared data directory: skipped");
+            return;
+        };
+        let overlay = plots::NormativeOverlay::load(&dir, 2.0, 0.5).expect("load");
+        let at = |joint, t| overlay.curve(joint, &[t])[0];
+        // One period later is the same point of the cycle.
+        assert!((at(0, 0.7) - at(0, 2.7)).abs() < 1e-12);
+        // At heel strike the hip is flexed (12.25°) and the knee nearly straight (−2.72°).
+        assert!((at(0, 0.5) - 12.25f64.to_radians()).abs() < 1e-9);
+        assert!((at(1, 0.5) + 2.72f64.to_radians()).abs() < 1e-9);
+        // Mid-swing the knee is flexed: negative in our convention.
+        assert!(at(1, 0.5 + 0.72 * 2.0) < -0.5);
+    }
+}

@@ -1,0 +1,130 @@
+//! Bad input gives a clear error and a non-zero exit status, never a panic. These tests need
+//! no built FMUs: they use hand-made archives.
+
+use std::io::Write;
+use std::path::Path;
+use std::process::Command;
+
+use zip::write::SimpleFileOptions;
+
+const MODEL_DESCRIPTION: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="toy" guid="{0}">
+  <CoSimulation modelIdentifier="toy"/>
+  <ModelVariables>
+    <ScalarVariable name="u" valueReference="0" causality="input"><Real start="0"/></ScalarVariable>
+    <ScalarVariable name="y" valueReference="1" causality="output"><Real/></ScalarVariable>
+    <ScalarVariable name="k" valueReference="2" causality="parameter" variability="fixed"><Real start="1"/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure><Outputs><Unknown index="2" dependencies=""/></Outputs></ModelStructure>
+</fmiModelDescription>"#;
+
+fn write_zip(path: &Path, entries: &[(&str, &[u8])]) {
+    let file = std::fs::File::create(path).expect("create zip");
+    let mut writer = zip::ZipWriter::new(file);
+    for (name, data) in entries {
+        writer.start_file(*name, SimpleFileOptions::default()).expect("entry");
+        writer.write_all(data).expect("write");
+    }
+    writer.finish().expect("finish");
+}
+
+/// Runs the CLI; returns (exit code, stderr).
+fn run(args: &[&str]) -> (Option<i32>, String) {
+    let output = Command::new(env!("CARGO_BIN_EXE_orchestrator"))
+        .args(args)
+        .output()
+        .expect("run orchestrator");
+    let stderr = String::from_utf8_lossy(&output.stderr).into_owned();
+    assert!(!stderr.contains("panicked"), "the CLI panicked: {stderr}");
+    (output.status.code(), stderr)
+}
+
+fn assert_fails_with(args: &[&str], needles: &[&str]) {
+    let (code, stderr) = run(args);
+    assert_eq!(code, Some(1), "exit status for {args:?}; stderr: {stderr}");
+    assert!(stderr.lines().any(|l| l.starts_with("error: ")), "{stderr}");
+    for needle in needles {
+        assert!(stderr.contains(needle), "{args:?}: expected {needle:?} in: {stderr}");
+    }
+}
+
+#[test]
+fn missing_fmu_file() {
+    assert_fails_with(&["inspect", "/nonexistent/dir/model.fmu"], &["/nonexistent/dir/model.fmu", "cannot read"]);
+}
+
+#[test]
+fn missing_system_file() {
+    assert_fails_with(&["simulate", "--system", "/nonexistent/system.toml"], &["/nonexistent/system.toml"]);
+}
+
+#[test]
+fn missing_fmu_referenced_by_the_system() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let system = dir.path().join("system.toml");
+    std::fs::write(&system, "step = 0.001\nstop_time = 1.0\n[fmu.body]\npath = \"absent.fmu\"\n").expect("write");
+    assert_fails_with(&["simulate", "--system", system.to_str().expect("utf8")], &["absent.fmu"]);
+}
+
+#[test]
+fn corrupt_zip() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let fmu = dir.path().join("corrupt.fmu");
+    std::fs::write(&fmu, b"PK\x03\x04 this is not really a zip archive").expect("write");
+    assert_fails_with(&["inspect", fmu.to_str().expect("utf8")], &["corrupt.fmu", "not a valid FMU (zip) archive"]);
+}
+
+#[test]
+fn path_traversal_entry() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let fmu = dir.path().join("evil.fmu");
+    write_zip(
+        &fmu,
+        &[("modelDescription.xml", MODEL_DESCRIPTION.as_bytes()), ("../../escaped.txt", b"pwned")],
+    );
+    assert_fails_with(&["inspect", fmu.to_str().expect("utf8")], &["evil.fmu", "path traversal", "../../escaped.txt"]);
+    assert!(!dir.path().join("../escaped.txt").exists());
+}
+
+fn toy_system(dir: &Path, extra: &str) -> std::path::PathBuf {
+    write_zip(&dir.join("toy.fmu"), &[("modelDescription.xml", MODEL_DESCRIPTION.as_bytes())]);
+    let system = dir.join("system.toml");
+    std::fs::write(&system, format!("step = 0.01\nstop_time = 1.0\n{extra}\n[fmu.toy]\npath = \"toy.fmu\"\n")).expect("write");
+    system
+}
+
+#[test]
+fn system_naming_an_unknown_variable() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let system = toy_system(dir.path(), "record = [\"toy.nonexistent\"]");
+    assert_fails_with(&["check", system.to_str().expect("utf8")], &["\"toy\"", "\"nonexistent\""]);
+}
+
+#[test]
+fn nan_parameter() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let system = toy_system(dir.path(), "[fmu.toy.parameters]\nk = nan");
+    assert_fails_with(&["check", system.to_str().expect("utf8")], &["toy.k", "not a finite number"]);
+}
+
+#[test]
+fn valid_toy_system_checks_with_a_warning() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let system = toy_system(dir.path(), "");
+    let (code, stderr) = run(&["check", system.to_str().expect("utf8")]);
+    assert_eq!(code, Some(0), "{stderr}");
+    assert!(stderr.contains("warning: input toy.u is not connected"), "{stderr}");
+}
+
+#[test]
+fn fmu_without_binary_for_this_platform() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let system = toy_system(dir.path(), "");
+    assert_fails_with(&["simulate", "--system", system.to_str().expect("utf8")], &["toy.fmu", "binaries/"]);
+}
+
+#[test]
+fn command_line_mistake_exits_2() {
+    let (code, _) = run(&["simulate", "--step", "fast"]);
+    assert_eq!(code, Some(2));
+}

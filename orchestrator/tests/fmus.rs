@@ -1,0 +1,267 @@
+//! Tests through the real FMUs. They need `target/fmu/body.fmu` and `controller.fmu`
+//! (built by `cargo xtask fmu`, which CI runs before `cargo test`) and fail with a message
+//! saying so when those are missing.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+use orchestrator::monolithic;
+use orchestrator::record::Recorder;
+use orchestrator::scoring::StopReason;
+use orchestrator::system::{load_and_resolve, resolve, ResolvedSystem, SystemDescription};
+use orchestrator::walking::{load_fmi_slaves, WalkingEvaluator};
+
+fn fmu_dir() -> PathBuf {
+    let dir = orchestrator::locate::default_fmu_dir();
+    for name in ["body.fmu", "controller.fmu"] {
+        assert!(
+            dir.join(name).is_file(),
+            "{} is missing: build the FMUs first with `cargo xtask fmu` (or set ORCHESTRATOR_FMU_DIR)",
+            dir.join(name).display()
+        );
+    }
+    dir
+}
+
+fn walking_description(stop_time: f64) -> SystemDescription {
+    let mut description = SystemDescription::default_walking(&fmu_dir());
+    description.stop_time = stop_time;
+    description
+}
+
+fn walking_system(stop_time: f64) -> ResolvedSystem {
+    let system = load_and_resolve(&walking_description(stop_time)).expect("the walking system resolves against the FMUs");
+    assert!(system.warnings.is_empty(), "unexpected warnings: {:?}", system.warnings);
+    system
+}
+
+/// Records the walking run at communication step `step` (s) with the body's internal step
+/// fixed at `solver_step`, so that only the coupling changes between runs.
+fn recorded_walk(step: f64, solver_step: f64, stop_time: f64) -> (Recorder, StopReason) {
+    let mut description = walking_description(stop_time);
+    description.step = step;
+    if let Some(body) = description.fmu.get_mut("body") {
+        body.parameters.insert("solver.step".into(), toml::Value::Float(solver_step));
+    }
+    let system = load_and_resolve(&description).expect("resolve");
+    let slaves = load_fmi_slaves(&system).expect("load FMUs");
+    let mut evaluator = WalkingEvaluator::new(&system, slaves, &[]).expect("evaluator");
+    let mut recorder = Recorder::new(&system, &system.record);
+    let outcome = evaluator.run_with(&[], &mut recorder).expect("run");
+    (recorder, outcome.stop)
+}
+
+/// As the communication step shrinks, the coupled walking trajectory converges to the
+/// 0.25 ms reference at the first order of the zero-order hold.
+#[test]
+fn coupled_walk_converges_as_the_step_shrinks() {
+    let stop_time = 2.0;
+    let solver_step = 0.25e-3;
+    let (reference, _) = recorded_walk(0.25e-3, solver_step, stop_time);
+    let reference_time = reference.times();
+    let columns: Vec<String> = orchestrator::scoring::JOINTS.iter().map(|j| format!("{j}.angle")).collect();
+    let reference_series: Vec<Vec<f64>> = columns.iter().map(|c| reference.series(c).expect("column")).collect();
+    let mut errors = Vec::new();
+    for step in [4e-3, 2e-3, 1e-3] {
+        let (run, _) = recorded_walk(step, solver_step, stop_time);
+        let time = run.times();
+        let end = time.last().copied().unwrap_or(0.0).min(*reference_time.last().unwrap_or(&0.0));
+        assert!(end >= 1.0, "the run at h = {step} ended at {end} s: too early to study convergence");
+        let mut max_error: f64 = 0.0;
+        for (c, column) in columns.iter().enumerate() {
+            let values = run.series(column).expect("column");
+            for (i, &t) in time.iter().enumerate() {
+                if t > end {
+                    break;
+                }
+                // Communication points of the coarse run are points of the reference run.
+                let k = (t / 0.25e-3).round() as usize;
+                assert!((reference_time[k] - t).abs() < 1e-9);
+                max_error = max_error.max((values[i] - reference_series[c][k]).abs());
+            }
+        }
+        errors.push(max_error);
+    }
+    let order_coarse = (errors[0] / errors[1]).log2();
+    let order_fine = (errors[1] / errors[2]).log2();
+    eprintln!("max joint-angle error vs h = 0.25 ms: {errors:?}; observed orders {order_coarse:.2}, {order_fine:.2}");
+    assert!(errors[0] > errors[1] && errors[1] > errors[2], "errors must shrink with h: {errors:?}");
+    assert!(errors[2] < 0.05, "h = 1 ms is within 0.05 rad of the reference: {errors:?}");
+    assert!(order_fine > 0.5, "observed order {order_fine:.2} (expected about 1)");
+}
+
+/// The FMI path and the in-process path run the same scheme over the same cores: they agree.
+#[test]
+fn fmi_and_in_process_paths_agree() {
+    let stop_time = 1.0;
+    let system = walking_system(stop_time);
+    let names = monolithic::controller_parameter_names();
+    let params = monolithic::default_controller_parameters();
+    let mut fmi = WalkingEvaluator::from_fmus(&system, names).expect("FMI evaluator");
+    let through_fmi = fmi.evaluate(&params).expect("FMI run");
+
+    let description = walking_description(stop_time);
+    let core_system = resolve(&description, monolithic::walking_interfaces()).expect("resolve against cores");
+    let mut core = WalkingEvaluator::new(&core_system, monolithic::walking_slaves(), names).expect("core evaluator");
+    let in_process = core.evaluate(&params).expect("in-process run");
+
+    // Same cores, same defaults, same master: the results are identical, bit for bit.
+    assert_eq!(through_fmi, in_process);
+}
+
+/// One evaluator is reused across runs (fmi2Reset): a run does not depend on the previous.
+#[test]
+fn evaluator_reuse_is_pure() {
+    let system = walking_system(0.5);
+    let names = monolithic::controller_parameter_names();
+    let mut evaluator = WalkingEvaluator::from_fmus(&system, names).expect("evaluator");
+    let defaults = monolithic::default_controller_parameters();
+    let mut other = defaults.clone();
+    for (value, (lo, hi)) in other.iter_mut().zip(monolithic::controller_parameter_bounds()) {
+        *value = lo + 0.37 * (hi - lo);
+    }
+    let first = evaluator.evaluate(&defaults).expect("first");
+    let _ = evaluator.evaluate(&other).expect("other");
+    let again = evaluator.evaluate(&defaults).expect("again");
+    assert_eq!(first, again);
+}
+
+/// Evaluators on several threads at once (each with its own FMU copies) agree with a serial run.
+#[test]
+fn evaluators_on_parallel_threads() {
+    let system = walking_system(0.3);
+    let names = monolithic::controller_parameter_names();
+    let defaults = monolithic::default_controller_parameters();
+    let serial = WalkingEvaluator::from_fmus(&system, names)
+        .expect("evaluator")
+        .evaluate(&defaults)
+        .expect("run");
+    std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..3)
+            .map(|_| {
+                scope.spawn(|| {
+                    let mut evaluator = WalkingEvaluator::from_fmus(&system, names).expect("evaluator");
+                    evaluator.evaluate(&defaults).expect("run")
+                })
+            })
+            .collect();
+        for handle in handles {
+            assert_eq!(handle.join().expect("thread"), serial);
+        }
+    });
+}
+
+fn cli(args: &[&str]) -> std::process::Output {
+    let output = Command::new(env!("CARGO_BIN_EXE_orchestrator"))
+        .args(args)
+        .env("ORCHESTRATOR_FMU_DIR", fmu_dir())
+        .output()
+        .expect("run orchestrator");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(!stderr.contains("panicked"), "the CLI panicked: {stderr}");
+    output
+}
+
+#[test]
+fn simulate_writes_full_precision_csv_and_summary() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let csv = dir.path().join("walk.csv");
+    let output = cli(&["simulate", "--stop-time", "0.5", "--output", csv.to_str().expect("utf8")]);
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    assert!(output.status.success(), "{stdout}\n{}", String::from_utf8_lossy(&output.stderr));
+    for key in ["time simulated", "stop reason", "distance", "active torque", "mean speed", "fitness"] {
+        assert!(stdout.contains(key), "summary lacks {key}: {stdout}");
+    }
+    let text = std::fs::read_to_string(&csv).expect("csv");
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().expect("header").split(',').collect();
+    assert_eq!(header[0], "time");
+    assert!(header.contains(&"hip_l.angle") && header.contains(&"hip_l.torque"), "{header:?}");
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|v| v.parse::<f64>().expect("number")).collect())
+        .collect();
+    assert_eq!(rows.len(), 501);
+    assert!(rows.iter().all(|r| r.len() == header.len()));
+    assert_eq!(rows[500][0], 0.5);
+}
+
+#[test]
+fn simulate_with_bad_controller_parameters_fails_clearly() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let params = dir.path().join("params.json");
+    let csv = dir.path().join("out.csv");
+    let cases = [
+        ("{\"hip.theta_ref.value[1]\": NaN}", "not valid JSON"),
+        ("{\"hip.theta_ref.value[9]\": 0.1}", "hip.theta_ref.value[9]"),
+        ("{\"hip.theta_ref.value[1]\": \"high\"}", "expected a number"),
+        ("[1, 2]", "expected a JSON object"),
+    ];
+    for (json, needle) in cases {
+        std::fs::write(&params, json).expect("write");
+        let output = cli(&[
+            "simulate",
+            "--stop-time",
+            "0.1",
+            "--params",
+            params.to_str().expect("utf8"),
+            "--output",
+            csv.to_str().expect("utf8"),
+        ]);
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(1), "{json}: {stderr}");
+        assert!(stderr.contains(needle) && stderr.contains("params.json"), "{json}: {stderr}");
+    }
+}
+
+#[test]
+fn passive_swing_scenario_writes_csv_and_plot() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let output = cli(&["scenario", "swing", "--stop-time", "1", "--out-dir", dir.path().to_str().expect("utf8")]);
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    assert!(dir.path().join("swing.csv").is_file());
+    let png = std::fs::metadata(dir.path().join("swing_joint_angles.png")).expect("png");
+    assert!(png.len() > 1000);
+}
+
+#[test]
+fn walk_scenario_writes_all_plots() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let output = cli(&["scenario", "walk", "--stop-time", "1.5", "--out-dir", dir.path().to_str().expect("utf8")]);
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    for file in [
+        "walk.csv",
+        "walk_joint_angles.png",
+        "walk_impedance.png",
+        "walk_impedance_start.png",
+        "walk_stick_figures.png",
+        "walk_animation.html",
+    ] {
+        assert!(dir.path().join(file).is_file(), "{file} missing");
+    }
+}
+
+/// A few particles and iterations through the real FMUs, on two worker threads.
+#[test]
+fn optimize_smoke_through_fmus() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let run = dir.path().join("run");
+    let output = cli(&[
+        "optimize", "--quiet", "--particles", "4", "--iterations", "2", "--stop-time", "0.3", "--threads", "2",
+        "--run-dir", run.to_str().expect("utf8"),
+    ]);
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    for file in ["history.csv", "best.json", "best/params.json", "best/walk.csv"] {
+        assert!(run.join(file).is_file(), "{file} missing");
+    }
+    // The best parameters replay through `simulate --params`.
+    let csv = dir.path().join("replay.csv");
+    let replay = cli(&[
+        "simulate", "--stop-time", "0.3", "--params", run.join("best/params.json").to_str().expect("utf8"),
+        "--output", csv.to_str().expect("utf8"),
+    ]);
+    assert!(replay.status.success(), "{}", String::from_utf8_lossy(&replay.stderr));
+    assert_eq!(
+        std::fs::read_to_string(&csv).expect("replay csv"),
+        std::fs::read_to_string(run.join("best/walk.csv")).expect("best csv")
+    );
+}

@@ -1,0 +1,47 @@
+//! Smoke tests of `orchestrator optimize` on the in-process cores (no FMUs needed); the FMU
+//! variant is in tests/fmus.rs.
+
+use std::process::Command;
+
+fn optimize(run_dir: &std::path::Path, threads: &str) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_orchestrator"))
+        .args([
+            "optimize", "--in-process", "--quiet", "--particles", "4", "--iterations", "2", "--stop-time", "0.3",
+            "--seed", "7", "--threads", threads, "--run-dir",
+        ])
+        .arg(run_dir)
+        .output()
+        .expect("run orchestrator")
+}
+
+#[test]
+fn optimize_writes_a_run_directory_and_is_thread_count_independent() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let one = dir.path().join("one");
+    let two = dir.path().join("two");
+    for (path, threads) in [(&one, "1"), (&two, "2")] {
+        let output = optimize(path, threads);
+        assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    }
+    for file in ["config.json", "checkpoint.json", "history.csv", "best.json", "fitness.png", "best/params.json", "best/walk.csv", "best/walk_joint_angles.png"] {
+        assert!(one.join(file).is_file(), "{file} missing");
+    }
+    let read = |p: &std::path::Path| std::fs::read_to_string(p).expect("read");
+    assert_eq!(read(&one.join("history.csv")), read(&two.join("history.csv")));
+    // best/params.json is keyed by the controller's parameter names.
+    let params: serde_json::Value = serde_json::from_str(&read(&one.join("best/params.json"))).expect("json");
+    let object = params.as_object().expect("object");
+    assert_eq!(object.len(), 72);
+    assert!(object.contains_key("knee.stiffness.value[2]"));
+}
+
+#[test]
+fn optimize_refuses_an_existing_run_directory() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let run = dir.path().join("run");
+    assert!(optimize(&run, "1").status.success());
+    let again = optimize(&run, "1");
+    assert_eq!(again.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&again.stderr);
+    assert!(stderr.contains("error:") && !stderr.contains("panicked"), "{stderr}");
+}
