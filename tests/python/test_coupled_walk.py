@@ -1,0 +1,160 @@
+"""Cross-checks of the orchestrator's master algorithm (SPEC 4.1) against independent masters.
+
+1. A lockstep master written here with FMPy's FMU2Slave, the same scheme as the orchestrator
+   (at t_k: body outputs → controller inputs, controller torques at t_k (direct feedthrough) →
+   body inputs, then both DoStep(t_k, h)): the trajectories must agree to 1e-9.
+2. fmucontainer (fmu-manipulation-toolbox) builds one container FMU of body + controller with the
+   same wiring; FMPy simulates it. The container's scheduler exchanges values between steps
+   without the direct-feedthrough ordering (the torque applied over [t_k, t_k+1] is computed from
+   the body's state one step older, a one-step delay), so its trajectory differs by O(h); the
+   check is that it agrees within a tolerance and that the difference shrinks with h.
+"""
+import json
+import math
+import pathlib
+import shutil
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description, simulate_fmu
+from fmpy.fmi2 import FMU2Slave
+
+from conftest import JOINTS, release_binary, run_checked
+
+BODY_START = {  # standing on the ground, stops on (the walking scenario, SPEC 5.4)
+    "trunk_fixed": False, "stops.enabled": True, "pelvis.y0": 0.9367725001961609,
+    "hip_l.angle0": 0.06, "ankle_l.angle0": -0.06, "hip_r.angle0": -0.06, "ankle_r.angle0": 0.06,
+    "ground.height": 0.0,
+}
+STATE = [f"{j}.angle" for j in JOINTS] + [f"{j}.velocity" for j in JOINTS]
+TORQUES = [f"{j}.torque" for j in JOINTS]
+WATCH = STATE + ["pelvis.x", "pelvis.y", "com.y", "grf_l.y", "grf_r.y"]
+
+
+def toml_value(value):
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    return repr(float(value))
+
+
+def orchestrator_run(tmp_path, body_fmu, controller_fmu, step, stop_time):
+    record = [f"body.{n}" for n in WATCH] + [f"controller.{n}" for n in TORQUES]
+    lines = [f"step = {step!r}", f"stop_time = {stop_time!r}", f"record = {json.dumps(record)}", "",
+             "[fmu.body]", f"path = {json.dumps(body_fmu)}", "[fmu.body.parameters]"]
+    lines += [f"{json.dumps(k)} = {toml_value(v)}" for k, v in BODY_START.items()]
+    lines += ["", "[fmu.controller]", f"path = {json.dumps(controller_fmu)}", ""]
+    system = tmp_path / f"walk_{step}.toml"
+    system.write_text("\n".join(lines) + "\n")
+    out = tmp_path / f"walk_{step}.csv"
+    run_checked([release_binary("orchestrator"), "simulate", "--system", system, "-o", out])
+    return np.genfromtxt(out, delimiter=",", names=True, deletechars="")
+
+
+class Slave:
+    """One FMU instance driven through FMPy's low-level FMI 2.0 API."""
+
+    def __init__(self, fmu, unzipdir, name, start_values):
+        md = read_model_description(fmu)
+        self.vr = {v.name: v.valueReference for v in md.modelVariables}
+        kind = {v.name: v.type for v in md.modelVariables}
+        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu, unzipdir=unzipdir),
+                             modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+        self.fmu.instantiate()
+        self.fmu.setupExperiment(startTime=0.0)
+        self.fmu.enterInitializationMode()
+        for key, value in start_values.items():
+            if kind[key] == "Boolean":
+                self.fmu.setBoolean([self.vr[key]], [bool(value)])
+            else:
+                self.fmu.setReal([self.vr[key]], [float(value)])
+        self.fmu.exitInitializationMode()
+
+    def get(self, names):
+        return self.fmu.getReal([self.vr[n] for n in names])
+
+    def set(self, names, values):
+        self.fmu.setReal([self.vr[n] for n in names], list(values))
+
+    def close(self):
+        self.fmu.terminate()
+        self.fmu.freeInstance()
+
+
+def python_lockstep(tmp_path, body_fmu, controller_fmu, step, stop_time):
+    body = Slave(body_fmu, str(tmp_path / "py_body"), "body", BODY_START)
+    controller = Slave(controller_fmu, str(tmp_path / "py_controller"), "controller", {})
+    steps = round(stop_time / step)
+    rows = []
+    for k in range(steps + 1):
+        t = k * step
+        controller.set(STATE, body.get(STATE))
+        torques = controller.get(TORQUES)
+        body.set(TORQUES, torques)
+        rows.append([t] + list(body.get(WATCH)) + list(torques))
+        if k == steps:
+            break
+        t_next = (k + 1) * step
+        body.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=t_next - t)
+        controller.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=t_next - t)
+    body.close()
+    controller.close()
+    return np.array(rows)
+
+
+def test_python_lockstep_master_equals_orchestrator(tmp_path, body_fmu, controller_fmu):
+    stop_time, step = 1.5, 1e-3
+    ours = orchestrator_run(tmp_path, body_fmu, controller_fmu, step, stop_time)
+    theirs = python_lockstep(tmp_path, body_fmu, controller_fmu, step, stop_time)
+    assert len(ours) == len(theirs), (len(ours), len(theirs))
+    np.testing.assert_allclose(ours["time"], theirs[:, 0], rtol=0, atol=1e-12)
+    for i, name in enumerate(WATCH + TORQUES, start=1):
+        scale = max(1.0, float(np.max(np.abs(theirs[:, i]))))
+        error = float(np.max(np.abs(ours[name] - theirs[:, i])))
+        assert error <= 1e-9 * scale, f"{name}: orchestrator and Python master differ by {error}"
+    # the run must be a real coupled motion, not a trivial one
+    assert np.max(np.abs(theirs[:, 1 + WATCH.index("hip_l.angle")] - 0.06)) > 0.01
+
+
+def container_description(tmp_path, step):
+    links = [["body.fmu", n, "controller.fmu", n] for n in STATE]
+    links += [["controller.fmu", n, "body.fmu", n] for n in TORQUES]
+    outputs = [["body.fmu", n, n] for n in WATCH]
+    start = [["body.fmu", k, toml_value(v)] for k, v in BODY_START.items()]
+    return {"name": f"walker_{step}.fmu", "step_size": step, "auto_link": False, "auto_input": False,
+            "auto_output": False, "fmu": ["body.fmu", "controller.fmu"], "link": links,
+            "output": outputs, "start": start}
+
+
+def container_run(tmp_path, body_fmu, controller_fmu, step, stop_time, sequential):
+    work = tmp_path / f"container_{step}_{sequential}"
+    work.mkdir()
+    shutil.copy(body_fmu, work / "body.fmu")
+    shutil.copy(controller_fmu, work / "controller.fmu")
+    description = work / f"walker_{step}.json"
+    description.write_text(json.dumps(container_description(work, step), indent=1))
+    args = [shutil.which("fmucontainer") or "fmucontainer", "-container", description.name,
+            "-fmu-directory", work]
+    if sequential:
+        args.append("-sequential")
+    run_checked(args, cwd=work)
+    container = work / f"walker_{step}.fmu"
+    assert container.is_file(), "fmucontainer wrote no container FMU"
+    return simulate_fmu(str(container), stop_time=stop_time, output_interval=step, output=WATCH)
+
+
+@pytest.mark.parametrize("sequential", [False, True])
+def test_fmucontainer_agrees_with_orchestrator(tmp_path, body_fmu, controller_fmu, sequential):
+    stop_time = 1.0
+    errors = []
+    for step in (2e-3, 1e-3):
+        ours = orchestrator_run(tmp_path, body_fmu, controller_fmu, step, stop_time)
+        theirs = container_run(tmp_path, body_fmu, controller_fmu, step, stop_time, sequential)
+        n = min(len(ours), len(theirs))
+        assert n >= round(stop_time / step), (len(ours), len(theirs))
+        np.testing.assert_allclose(ours["time"][:n], theirs["time"][:n], atol=1e-9)
+        error = max(float(np.max(np.abs(ours[name][:n] - theirs[name][:n])))
+                    for name in STATE if name.endswith(".angle"))
+        errors.append(error)
+    # the container's one-step torque delay is an O(h) difference: small, and halving h halves it
+    assert errors[-1] < 0.02, f"container and orchestrator joint angles differ by {errors[-1]} rad"
+    assert errors[-1] < 0.75 * errors[0] or errors[-1] < 1e-9, errors
