@@ -4,10 +4,12 @@
    (at t_k: body outputs → controller inputs, controller torques at t_k (direct feedthrough) →
    body inputs, then both DoStep(t_k, h)): the trajectories must agree to 1e-9.
 2. fmucontainer (fmu-manipulation-toolbox) builds one container FMU of body + controller with the
-   same wiring; FMPy simulates it. The container's scheduler exchanges values between steps
-   without the direct-feedthrough ordering (the torque applied over [t_k, t_k+1] is computed from
-   the body's state one step older, a one-step delay), so its trajectory differs by O(h); the
-   check is that it agrees within a tolerance and that the difference shrinks with h.
+   same wiring; FMPy simulates it. In `-sequential` mode the container runs the FMUs in order
+   (Gauss-Seidel, like ours): it must agree to 1e-9 (measured: 3e-15 rad). In its default
+   parallel (Jacobi) mode every FMU reads the others' outputs of the previous communication
+   point, so the torque applied over [t_k, t_k+1] comes from the body's state at t_(k-1): a
+   one-step delay, an O(h) difference. Measured over 1 s of walking: 0.022, 0.011, 0.0053 rad
+   at h = 4, 2, 1 ms; the check is < 0.01 rad at 1 ms and halving with h.
 """
 import json
 import math
@@ -155,6 +157,8 @@ def test_fmucontainer_agrees_with_orchestrator(tmp_path, body_fmu, controller_fm
         error = max(float(np.max(np.abs(ours[name][:n] - theirs[name][:n])))
                     for name in STATE if name.endswith(".angle"))
         errors.append(error)
-    # the container's one-step torque delay is an O(h) difference: small, and halving h halves it
-    assert errors[-1] < 0.02, f"container and orchestrator joint angles differ by {errors[-1]} rad"
-    assert errors[-1] < 0.75 * errors[0] or errors[-1] < 1e-9, errors
+    if sequential:  # the same scheme as ours: the same trajectory
+        assert max(errors) < 1e-9, errors
+    else:  # the parallel container's one-step torque delay: O(h), halving h halves it
+        assert errors[-1] < 0.01, f"container and orchestrator joint angles differ by {errors[-1]} rad"
+        assert 0.4 < errors[-1] / errors[0] < 0.6, errors
