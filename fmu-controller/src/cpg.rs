@@ -22,7 +22,9 @@
 //!
 //! * The sum `σ = φ_L + φ_R` obeys `σ̇ = 2ω`; the difference `ψ = φ_R − φ_L` obeys
 //!   `ψ̇ = 2K·sin ψ`, whose solution is `tan(ψ(t)/2) = tan(ψ(0)/2)·e^{2Kt}`: for `K > 0`,
-//!   `ψ = π` attracts every start except the unstable in-phase state `ψ = 0`.
+//!   `ψ = π` attracts every start except the unstable in-phase state `ψ = 0`. The CPG carries
+//!   `cot(ψ/2)`, which the flow just scales by `e^{−2Kt}`, so a step costs one `atan` and the
+//!   phase rates `ω ∓ K·sin ψ` follow from `sin ψ = 2q/(1 + q²)` without trigonometry.
 //! * The filter error `e = y − curve(φ)` obeys `ė = −c·e`, so
 //!   `y(t) = curve(φ(t)) + (y(0) − curve(φ(0)))·e^{−ct}`: the signal is the curve plus a
 //!   decaying offset, whatever the curve's steepness.
@@ -147,9 +149,70 @@ pub struct Cpg {
     phases: [f64; 2],
     /// Filtered signal `y` of each curve, per leg.
     signals: [Vec<f64>; 2],
-    /// Each curve's value and phase derivative at each leg's present phase: evaluated once
-    /// per step, then shared by the outputs and the next exact step.
-    curves_now: [Vec<(f64, f64)>; 2],
+    /// Each curve at each leg's present phase: evaluated once per step, then shared by the
+    /// outputs and the next exact step.
+    curves_now: [Vec<CurveSample>; 2],
+    /// Phase rates `[φ̇_L, φ̇_R]` (rad/s) at the present phases, computed once per step.
+    rates_now: [f64; 2],
+    /// `cot(ψ/2)` of the phase difference `ψ = φ_R − φ_L ∈ [0, 2π)`, the quantity the locking
+    /// flow simply scales: `cot(ψ(t)/2) = cot(ψ(0)/2)·e^{−2Kt}` (+∞ at the in-phase state).
+    /// Carried by the exact flow so that a step needs one `atan` and no other trigonometry.
+    lock_cotangent: f64,
+    /// The decay factors of the last step size, reused while the master keeps its step.
+    decay: StepDecay,
+}
+
+/// One curve evaluated at one leg's phase.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+struct CurveSample {
+    /// Curve value.
+    value: f64,
+    /// Phase derivative of the curve.
+    slope: f64,
+    /// The curve window the phase was found in: the next step almost always finds the
+    /// phase there again (see [`PeriodicPchip::value_and_derivative_near`]).
+    hint: usize,
+}
+
+impl CurveSample {
+    /// Re-evaluates `curve` at `phase`, starting from the last window.
+    #[inline(always)]
+    fn update(&mut self, curve: &PeriodicPchip, phase: f64) {
+        (self.value, self.slope) = curve.value_and_derivative_near(phase, &mut self.hint);
+    }
+}
+
+/// The two decay factors of one step size `dt` of the exact flow.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+struct StepDecay {
+    /// The step size (s) the factors belong to.
+    dt: f64,
+    /// Filter offset decay `e^{−c·dt}`.
+    filter: f64,
+    /// Locking decay `e^{−2K·dt}` of `cot(ψ/2)`.
+    lock: f64,
+}
+
+impl StepDecay {
+    fn new(oscillators: &PhaseOscillators, convergence: f64, dt: f64) -> Self {
+        Self {
+            dt,
+            filter: (-convergence * dt).exp(),
+            lock: (-2.0 * oscillators.coupling * dt).exp(),
+        }
+    }
+}
+
+/// `cot(ψ/2)` of a phase difference `ψ ∈ [0, 2π)`: +∞ at ψ = 0, 0 at ψ = π.
+fn half_cotangent(difference: f64) -> f64 {
+    let half = 0.5 * difference;
+    half.cos() / half.sin()
+}
+
+/// `sin ψ` from `q = cot(ψ/2)`: `2q/(1 + q²)`, written so that q = ±∞ and q = 0 give 0.
+#[inline]
+fn sine_from_half_cotangent(q: f64) -> f64 {
+    2.0 / (q + q.recip())
 }
 
 /// Scratch state of one RK4 evaluation: phases and per-leg signals.
@@ -224,16 +287,25 @@ impl Cpg {
             });
         }
         let n = curves.len();
+        let phases = initial_phases.map(|p| wrap_phase(p, TAU));
         let mut cpg = Self {
             oscillators,
             convergence,
             integrator,
             curves,
-            phases: initial_phases.map(|p| wrap_phase(p, TAU)),
+            phases,
             signals: [initial_signals.to_vec(), initial_signals.to_vec()],
-            curves_now: [vec![(0.0, 0.0); n], vec![(0.0, 0.0); n]],
+            curves_now: [
+                vec![CurveSample::default(); n],
+                vec![CurveSample::default(); n],
+            ],
+            rates_now: [0.0; 2],
+            lock_cotangent: half_cotangent(wrap_phase(phases[1] - phases[0], TAU)),
+            // dt = 0 leaves everything as it is: factors of exactly 1.
+            decay: StepDecay::new(&oscillators, convergence, 0.0),
         };
         cpg.evaluate_curves();
+        cpg.refresh_rates();
         Ok(cpg)
     }
 
@@ -242,9 +314,24 @@ impl Cpg {
         for leg in 0..2 {
             let phase = self.phases[leg];
             for (now, curve) in self.curves_now[leg].iter_mut().zip(&self.curves) {
-                *now = curve.value_and_derivative(phase);
+                now.update(curve, phase);
             }
         }
+    }
+
+    /// Refreshes [`Self::rates_now`] at the present state: from `cot(ψ/2)` for the exact flow
+    /// (no trigonometry), from the phases for RK4 (the same right-hand side it integrates).
+    fn refresh_rates(&mut self) {
+        self.rates_now = match self.integrator {
+            Integrator::ExactFlow => {
+                let omega = self.oscillators.angular_frequency();
+                // φ̇_L = ω + K·sin(ψ − π) = ω − K·sin ψ, φ̇_R = ω + K·sin ψ.
+                let coupling_rate =
+                    self.oscillators.coupling * sine_from_half_cotangent(self.lock_cotangent);
+                [omega - coupling_rate, omega + coupling_rate]
+            }
+            Integrator::Rk4 { .. } => self.oscillators.rates(self.phases),
+        };
     }
 
     /// Number of curves each leg follows.
@@ -269,25 +356,29 @@ impl Cpg {
 
     /// Phase rates `[φ̇_L, φ̇_R]` (rad/s) now.
     pub fn phase_rates(&self) -> [f64; 2] {
-        self.oscillators.rates(self.phases)
+        self.rates_now
     }
 
     /// Filtered signal `y` of curve `index` for `leg` now.
+    #[inline]
     pub fn signal(&self, leg: Leg, index: usize) -> f64 {
         self.signals[leg.index()][index]
     }
 
     /// Signal `y` and its rate `ẏ` (the right-hand side of Eq. 6) of curve `index` for `leg`.
     pub fn signal_and_rate(&self, leg: Leg, index: usize) -> (f64, f64) {
-        self.signal_and_rate_at(leg, index, self.phase_rates()[leg.index()])
+        self.signal_and_rate_at(leg, index, self.rates_now[leg.index()])
     }
 
     /// As [`Self::signal_and_rate`] with the leg's phase rate (rad/s) already at hand.
     #[inline]
     pub fn signal_and_rate_at(&self, leg: Leg, index: usize, phase_rate: f64) -> (f64, f64) {
         let y = self.signals[leg.index()][index];
-        let (target, slope) = self.curves_now[leg.index()][index];
-        (y, self.convergence * (target - y) + slope * phase_rate)
+        let now = &self.curves_now[leg.index()][index];
+        (
+            y,
+            self.convergence * (now.value - y) + now.slope * phase_rate,
+        )
     }
 
     /// Advances phases and signals by `dt` seconds (`dt ≥ 0`; any size: RK4 sub-steps).
@@ -318,29 +409,49 @@ impl Cpg {
                 }
                 self.phases = self.phases.map(|p| wrap_phase(p, TAU));
                 self.evaluate_curves();
+                self.refresh_rates();
             }
         }
     }
 
     /// The closed-form flow: phases exactly, then `y ← curve(φ') + (y − curve(φ))·e^{−c·dt}`.
+    ///
+    /// The phase difference follows from `cot(ψ/2)` scaled by `e^{−2K·dt}` (the same solution
+    /// as [`PhaseOscillators::advance_exact`], which needs a sine, a cosine and an `atan2` per
+    /// step instead of one `atan`); the decay factors are computed once per step size.
     fn step_exact(&mut self, dt: f64) {
-        let new = self
-            .oscillators
-            .advance_exact(self.phases, dt)
-            .map(|p| wrap_phase(p, TAU));
-        let decay = (-self.convergence * dt).exp();
+        if dt != self.decay.dt {
+            self.decay = StepDecay::new(&self.oscillators, self.convergence, dt);
+        }
+        let decay = self.decay;
+        // +∞ (in phase) stays +∞ also when the factor underflows to 0.
+        if self.lock_cotangent.is_finite() {
+            self.lock_cotangent *= decay.lock;
+        }
+        // ψ/2 = acot(q) = π/2 − atan(q) ∈ (0, π), so ψ = π − 2·atan(q).
+        let new_difference = PI - 2.0 * self.lock_cotangent.atan();
+        let [left, right] = self.phases;
+        // The signed change of ψ, taken the short way round: the wrapped phases and
+        // cot(ψ/2) may disagree by rounding about which side of ψ = 0 the difference lies.
+        let change = wrap_phase(new_difference - wrap_phase(right - left, TAU) + PI, TAU) - PI;
+        let drift = self.oscillators.angular_frequency() * dt;
+        let new = [
+            wrap_phase(left + drift - 0.5 * change, TAU),
+            wrap_phase(right + drift + 0.5 * change, TAU),
+        ];
         for (leg, &phase) in new.iter().enumerate() {
             let signals = self.signals[leg].iter_mut();
             for ((y, now), curve) in signals
                 .zip(self.curves_now[leg].iter_mut())
                 .zip(&self.curves)
             {
-                let offset = *y - now.0;
-                *now = curve.value_and_derivative(phase);
-                *y = now.0 + offset * decay;
+                let offset = *y - now.value;
+                now.update(curve, phase);
+                *y = now.value + offset * decay.filter;
             }
         }
         self.phases = new;
+        self.refresh_rates();
     }
 
     /// Right-hand side of the joint ODE at `state` into `rate`.
@@ -467,6 +578,48 @@ mod tests {
                     "{start:?} {integrator:?} → {:?}",
                     cpg.phases()
                 );
+            }
+        }
+    }
+
+    #[test]
+    fn stepping_cot_half_difference_follows_the_closed_form_phases() {
+        // The CPG carries cot(ψ/2) instead of re-deriving ψ from the phases each step; it
+        // must still follow `advance_exact` from the start, whatever the step sizes.
+        for start in [
+            [0.4, 1.1],
+            [6.0, 0.5],
+            [0.0, 0.01],
+            [0.0, -0.01],
+            [2.0, 2.0 + PI],
+        ] {
+            let mut cpg = cpg(Integrator::ExactFlow, start);
+            let oscillators = PhaseOscillators {
+                frequency_hz: 1.0,
+                coupling: 1.5,
+            };
+            let mut elapsed = 0.0;
+            for (i, dt) in [1e-3, 0.25, 1e-3, 0.013, 2.0]
+                .into_iter()
+                .cycle()
+                .take(300)
+                .enumerate()
+            {
+                cpg.step(dt);
+                elapsed += dt;
+                let expected = oscillators.advance_exact(start, elapsed);
+                for leg in Leg::ALL {
+                    let error = wrap_phase(cpg.phase(leg) - expected[leg.index()] + PI, TAU) - PI;
+                    assert!(
+                        error.abs() < 1e-10,
+                        "{start:?} step {i}: {leg:?} off by {error}"
+                    );
+                }
+                let rates = cpg.phase_rates();
+                let expected_rates = oscillators.rates(cpg.phases());
+                for leg in 0..2 {
+                    assert!((rates[leg] - expected_rates[leg]).abs() < 1e-12);
+                }
             }
         }
     }

@@ -292,19 +292,21 @@ impl Controller {
     /// The present set-points of all six joints ([`JOINT_NAMES`] order), gains clamped at 0.
     pub fn references(&self) -> [JointReference; JOINT_COUNT] {
         let rates = self.cpg.phase_rates();
-        std::array::from_fn(|slot| {
-            let leg = Leg::ALL[slot / 3];
-            let joint = Joint::ALL[slot % 3];
-            let theta = curve_index(joint, Curve::ThetaRef);
-            let (theta_ref, theta_ref_rate) =
-                self.cpg.signal_and_rate_at(leg, theta, rates[leg.index()]);
-            JointReference::new(
-                theta_ref,
-                theta_ref_rate,
-                self.cpg.signal(leg, curve_index(joint, Curve::Stiffness)),
-                self.cpg.signal(leg, curve_index(joint, Curve::Damping)),
-            )
-        })
+        let mut references = [JointReference::default(); JOINT_COUNT];
+        for leg in Leg::ALL {
+            for joint in Joint::ALL {
+                let theta = curve_index(joint, Curve::ThetaRef);
+                let (theta_ref, theta_ref_rate) =
+                    self.cpg.signal_and_rate_at(leg, theta, rates[leg.index()]);
+                references[joint_slot(leg, joint)] = JointReference::new(
+                    theta_ref,
+                    theta_ref_rate,
+                    self.cpg.signal(leg, curve_index(joint, Curve::Stiffness)),
+                    self.cpg.signal(leg, curve_index(joint, Curve::Damping)),
+                );
+            }
+        }
+        references
     }
 
     /// Exoskeleton torques (N·m) for joint `angles` (rad) and `velocities` (rad/s), all in

@@ -88,6 +88,14 @@ impl Segment {
         let derivative = self.slope + t * (2.0 * self.c2 + 3.0 * t * self.c3);
         (value, derivative)
     }
+
+    /// [`Self::raw`] with the value clamped into the interval's knot range (see the module
+    /// documentation).
+    #[inline(always)]
+    fn evaluate(&self, t: f64) -> (f64, f64) {
+        let (value, derivative) = self.raw(t);
+        (value.clamp(self.lower, self.upper), derivative)
+    }
 }
 
 /// A periodic monotone piecewise cubic Hermite curve, coefficients precomputed.
@@ -97,6 +105,46 @@ pub struct PeriodicPchip {
     /// Sorted by phase, at least one; `segments[k]` runs from knot `k` to knot `k + 1`
     /// (the last to knot 0 of the next period).
     segments: Vec<Segment>,
+    /// The stretches of `[0, P)` a phase is looked up in: `windows[k]` is interval `k` for
+    /// `k < n`, and `windows[n]` the part of the last interval before the first knot, past
+    /// the wrap. Their indices are the hints of [`Self::value_and_derivative_near`].
+    windows: Vec<Window>,
+}
+
+/// A stretch `from ≤ x < end` of wrapped phases that interval `cubic` covers, at offset
+/// `x − origin` into it. The window holds its own copy of the interval, so that an
+/// evaluation reads one place.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+struct Window {
+    from: f64,
+    end: f64,
+    /// The interval's left knot phase, one period lower for the stretch past the wrap.
+    origin: f64,
+    cubic: Segment,
+}
+
+/// The windows of `segments` (see [`PeriodicPchip::windows`]).
+fn build_windows(segments: &[Segment], period: f64) -> Vec<Window> {
+    let n = segments.len();
+    let mut windows: Vec<Window> = (0..n)
+        .map(|k| Window {
+            from: segments[k].phase,
+            end: if k + 1 < n {
+                segments[k + 1].phase
+            } else {
+                period
+            },
+            origin: segments[k].phase,
+            cubic: segments[k],
+        })
+        .collect();
+    windows.push(Window {
+        from: 0.0,
+        end: segments[0].phase,
+        origin: segments[n - 1].phase - period,
+        cubic: segments[n - 1],
+    });
+    windows
 }
 
 /// Wraps `x` into `[0, period)`, also when rounding of a tiny negative `x` would give `period`.
@@ -145,9 +193,11 @@ impl PeriodicPchip {
             .collect();
         sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
         let merged = merge_close_knots(&sorted, period, min_gap);
+        let segments = build_segments(&merged, period);
         Ok(Self {
             period,
-            segments: build_segments(&merged, period),
+            windows: build_windows(&segments, period),
+            segments,
         })
     }
 
@@ -175,23 +225,23 @@ impl PeriodicPchip {
             })
     }
 
-    /// Finds the interval holding `phase` (any real number) and the offset into it.
+    /// Finds the window holding `phase` (any real number): its index and the offset into
+    /// its interval.
     #[inline]
-    fn locate(&self, phase: f64) -> (&Segment, f64) {
+    fn locate(&self, phase: f64) -> (usize, f64) {
         let x = wrap_phase(phase, self.period);
-        // Knot counts are small (4 in the controller): a linear scan beats a binary search.
         let last = self.segments.len() - 1;
-        let first = &self.segments[0];
-        if x < first.phase {
-            let seg = &self.segments[last];
-            return (seg, x + self.period - seg.phase);
+        if x < self.segments[0].phase {
+            // Before the first knot: the last interval, reaching across the wrap.
+            let window = last + 1;
+            return (window, x - self.windows[window].origin);
         }
+        // Knot counts are small (4 in the controller): a linear scan beats a binary search.
         let mut k = 0;
         while k < last && self.segments[k + 1].phase <= x {
             k += 1;
         }
-        let seg = &self.segments[k];
-        (seg, x - seg.phase)
+        (k, x - self.segments[k].phase)
     }
 
     /// Value `y(φ)` at any phase (wrapped into the period).
@@ -203,16 +253,38 @@ impl PeriodicPchip {
     /// Value `y(φ)` and phase derivative `dy/dφ` at any phase.
     #[inline]
     pub fn value_and_derivative(&self, phase: f64) -> (f64, f64) {
-        let (seg, t) = self.locate(phase);
-        let (value, derivative) = seg.raw(t);
-        (value.clamp(seg.lower, seg.upper), derivative)
+        let (window, t) = self.locate(phase);
+        self.windows[window].cubic.evaluate(t)
+    }
+
+    /// As [`Self::value_and_derivative`], bit for bit, but first tries interval `hint` and
+    /// leaves in it the interval used: a caller that follows a slowly moving phase (the CPG,
+    /// a few mrad per step) then pays two comparisons instead of a search. Any `hint` is
+    /// accepted; one out of range just means a search.
+    #[inline(always)]
+    pub fn value_and_derivative_near(&self, phase: f64, hint: &mut usize) -> (f64, f64) {
+        if let Some(window) = self.windows.get(*hint) {
+            // Also rejects phases outside [0, P), which the search wraps.
+            if window.from <= phase && phase < window.end {
+                return window.cubic.evaluate(phase - window.origin);
+            }
+        }
+        self.value_and_derivative_relocating(phase, hint)
+    }
+
+    /// The rest of [`Self::value_and_derivative_near`], kept out of line: a search.
+    #[inline(never)]
+    fn value_and_derivative_relocating(&self, phase: f64, hint: &mut usize) -> (f64, f64) {
+        let (window, t) = self.locate(phase);
+        *hint = window;
+        self.windows[window].cubic.evaluate(t)
     }
 
     /// The cubic without the rounding clamp, so tests can check the interpolant itself.
     #[cfg(test)]
     fn raw_value_and_derivative(&self, phase: f64) -> (f64, f64) {
-        let (seg, t) = self.locate(phase);
-        seg.raw(t)
+        let (window, t) = self.locate(phase);
+        self.windows[window].cubic.raw(t)
     }
 }
 
@@ -478,6 +550,27 @@ mod tests {
 
     proptest! {
         #![proptest_config(ProptestConfig { cases: 10_000, ..ProptestConfig::default() })]
+
+        /// The hinted evaluation the CPG uses agrees bit for bit with the plain one, whatever
+        /// the hint and wherever the phase (outside [0, P) too), and leaves a hint that holds.
+        #[test]
+        fn hinted_evaluation_equals_the_plain_one(
+            knots in knot_sets(),
+            start in -10.0..20.0f64,
+            step in prop_oneof![Just(0.00628), -0.5..0.5f64],
+            hint in 0usize..10,
+        ) {
+            let c = PeriodicPchip::new(&knots, P, 1e-3).unwrap();
+            let mut hint = hint;
+            for i in 0..40 {
+                let phase = start + step * i as f64;
+                let hinted = c.value_and_derivative_near(phase, &mut hint);
+                let plain = c.value_and_derivative(phase);
+                prop_assert_eq!(hinted.0.to_bits(), plain.0.to_bits(), "value at {}", phase);
+                prop_assert_eq!(hinted.1.to_bits(), plain.1.to_bits(), "slope at {}", phase);
+                prop_assert!(hint < c.windows.len());
+            }
+        }
 
         #[test]
         fn periodic_pchip_is_exact_bounded_monotone_and_c1(

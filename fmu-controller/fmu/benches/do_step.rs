@@ -58,6 +58,9 @@ fn instance(solver_method: i32) -> fmi2Component {
     }
 }
 
+/// Distinct input sets the benchmark cycles through (one per 1 ms step).
+const INPUT_SAMPLES: usize = 1000;
+
 fn bench_do_step(criterion: &mut Criterion) {
     let inputs: Vec<u32> = JOINT_NAMES
         .iter()
@@ -79,16 +82,18 @@ fn bench_do_step(criterion: &mut Criterion) {
         let c = instance(method);
         let h = 1e-3;
         let mut step = 0u64;
-        let mut values = [0.0f64; 12];
+        // Input samples computed beforehand: 12 `sin` calls per iteration would cost more
+        // than the step being measured.
+        let samples: Vec<[f64; 12]> = (0..INPUT_SAMPLES)
+            .map(|n| std::array::from_fn(|i| 0.1 * (n as f64 * h + i as f64).sin()))
+            .collect();
         let mut out = [0.0f64; 6];
         criterion.bench_function(
             &format!("controller set 12 + get 6 + fmi2DoStep 1 ms ({label})"),
             |b| {
                 b.iter(|| {
                     let t = step as f64 * h;
-                    for (i, v) in values.iter_mut().enumerate() {
-                        *v = 0.1 * (t + i as f64).sin();
-                    }
+                    let values = &samples[(step % INPUT_SAMPLES as u64) as usize];
                     unsafe {
                         fmi2SetReal(c, inputs.as_ptr(), inputs.len(), values.as_ptr());
                         fmi2GetReal(c, torques.as_ptr(), torques.len(), out.as_mut_ptr());

@@ -31,6 +31,7 @@ use std::sync::OnceLock;
 
 use fmi_export::{Causality, DefaultExperiment, FmuModel, ModelError, Variability, Variable};
 use fmu_controller::cpg::{Integrator, Leg};
+use fmu_controller::impedance::JointReference;
 use fmu_controller::params::{self, ControllerParams, Joint, ParameterId, PARAMETER_COUNT};
 use fmu_controller::{
     limits, Controller, ControllerConfig, CpgSettings, StandingPosture, JOINT_COUNT, JOINT_NAMES,
@@ -111,14 +112,52 @@ impl ControllerFmu {
     /// Writes every output from `controller` and the present inputs.
     fn write_outputs(&mut self, controller: &Controller) {
         let references = controller.references();
+        let phases = Leg::ALL.map(|leg| controller.phase(leg));
+        self.write_references(&references, phases);
+    }
+
+    /// Writes the set-point outputs and phases, then the torques from the present inputs.
+    fn write_references(&mut self, references: &[JointReference; JOINT_COUNT], phases: [f64; 2]) {
         for (slot, reference) in references.iter().enumerate() {
-            self.torque[slot] = reference.torque(self.angle[slot], self.velocity[slot]);
             self.theta_ref[slot] = reference.theta_ref;
             self.theta_ref_rate[slot] = reference.theta_ref_rate;
             self.stiffness[slot] = reference.stiffness;
             self.damping[slot] = reference.damping;
         }
-        self.phase = Leg::ALL.map(|leg| controller.phase(leg));
+        self.phase = phases;
+        self.write_torques();
+    }
+
+    /// Recomputes the torques from the present inputs and the set-point outputs, which hold
+    /// the controller's references at the present time (written at every step). This is all
+    /// a change of inputs needs: the CPG does not depend on them. Bit for bit what
+    /// [`Controller::torques`] gives, since it applies the same impedance law to the same
+    /// (already clamped) references.
+    fn write_torques(&mut self) {
+        for slot in 0..JOINT_COUNT {
+            let reference = JointReference {
+                theta_ref: self.theta_ref[slot],
+                theta_ref_rate: self.theta_ref_rate[slot],
+                stiffness: self.stiffness[slot],
+                damping: self.damping[slot],
+            };
+            self.torque[slot] = reference.torque(self.angle[slot], self.velocity[slot]);
+        }
+    }
+
+    /// Whether every output is finite.
+    fn outputs_are_finite(&self) -> bool {
+        // x·0 is 0 for every finite x and NaN for ±∞ and NaN, so the sum is 0 exactly when all
+        // outputs are finite: a short run of multiply-adds without a branch per value.
+        let mut probe = 0.0 * self.phase[0] + 0.0 * self.phase[1];
+        for slot in 0..JOINT_COUNT {
+            probe += 0.0 * self.torque[slot]
+                + 0.0 * self.theta_ref[slot]
+                + 0.0 * self.theta_ref_rate[slot]
+                + 0.0 * self.stiffness[slot]
+                + 0.0 * self.damping[slot];
+        }
+        probe == 0.0
     }
 }
 
@@ -343,11 +382,9 @@ impl FmuModel for ControllerFmu {
     }
 
     fn update_outputs(&mut self) {
-        match self.controller.take() {
-            Some(controller) => {
-                self.write_outputs(&controller);
-                self.controller = Some(controller);
-            }
+        match &self.controller {
+            // Only inputs can have changed since the last step (parameters are fixed).
+            Some(_) => self.write_torques(),
             // Before initialisation (a get in Initialization Mode): the outputs the present
             // parameters would start from. Invalid parameters leave the outputs as they are;
             // `initialize` will report them.
@@ -360,24 +397,18 @@ impl FmuModel for ControllerFmu {
     }
 
     fn do_step(&mut self, _current_time: f64, step_size: f64) -> Result<(), ModelError> {
-        let Some(mut controller) = self.controller.take() else {
+        let Some(controller) = self.controller.as_mut() else {
             return Err(ModelError::StepFailed(
                 "the controller was not initialised".into(),
             ));
         };
         controller.step(step_size);
-        self.write_outputs(&controller);
-        self.controller = Some(controller);
+        let references = controller.references();
+        let phases = Leg::ALL.map(|leg| controller.phase(leg));
+        self.write_references(&references, phases);
         // Validated parameters keep the state finite (the flow is closed-form, RK4 is kept
         // inside its stability region); this only guards against a broken invariant.
-        let outputs = self
-            .torque
-            .iter()
-            .chain(&self.theta_ref)
-            .chain(&self.theta_ref_rate)
-            .chain(&self.stiffness)
-            .chain(&self.damping);
-        if outputs.chain(&self.phase).any(|v| !v.is_finite()) {
+        if !self.outputs_are_finite() {
             return Err(ModelError::StepFailed(format!(
                 "the controller state turned non-finite over a step of {step_size} s"
             )));
