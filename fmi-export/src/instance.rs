@@ -197,8 +197,10 @@ impl LayerState {
 /// One Real variable as the hot path sees it: the accessor and the checks, no lookup.
 pub(crate) struct RealSlot<M: 'static> {
     pub field: &'static (dyn Fn(&mut M) -> &mut f64 + Send + Sync),
-    pub min: f64,
-    pub max: f64,
+    /// The accepted range `[lo, hi]`: the variable's `min`/`max` narrowed to finite values, so
+    /// that one pair of comparisons refuses out-of-range, infinite and NaN values alike.
+    pub lo: f64,
+    pub hi: f64,
     pub settable: u32,
     pub variable: &'static Variable<M>,
 }
@@ -234,7 +236,13 @@ impl<M: FmuModel> Layout<M> {
             let min = variable.min.unwrap_or(f64::NEG_INFINITY);
             let max = variable.max.unwrap_or(f64::INFINITY);
             match &variable.accessor {
-                Accessor::Real(field) => layout.reals.push(RealSlot { field: &**field, min, max, settable, variable }),
+                Accessor::Real(field) => layout.reals.push(RealSlot {
+                    field: &**field,
+                    lo: min.max(f64::MIN),
+                    hi: max.min(f64::MAX),
+                    settable,
+                    variable,
+                }),
                 Accessor::Integer(field) => {
                     layout.integers.push(IntegerSlot { field: &**field, min, max, settable, variable })
                 }
@@ -619,23 +627,51 @@ impl<M: FmuModel> Instance<M> {
     pub(crate) fn set_real(&mut self, vrs: &[fmi2ValueReference], values: &[fmi2Real]) -> fmi2Status {
         const F: &str = "fmi2SetReal";
         let state = self.layer.state.bit();
+        let reals = &self.layout.reals;
+        let n = vrs.len().min(values.len());
+        let (vrs, values) = (&vrs[..n], &values[..n]);
+        // One branch per value on the common path: every refusal is sorted out in the cold
+        // `refused_real`, which repeats the checks to name the first failing value.
+        let mut ok = true;
         for (&vr, &value) in vrs.iter().zip(values) {
-            let Some(slot) = self.layout.reals.get(vr as usize) else {
-                return self.unknown_vr(F, "Real", vr, self.layout.reals.len());
+            ok &= match reals.get(vr as usize) {
+                Some(slot) => (slot.settable & state != 0) & (value >= slot.lo) & (value <= slot.hi),
+                None => false,
             };
-            if slot.settable & state == 0 {
-                return self.not_settable(F, slot.variable, slot.settable);
-            }
-            if !(value >= slot.min && value <= slot.max && value.is_finite()) {
-                return self.rejected_value(F, &slot.variable.name, value, slot.min, slot.max);
-            }
+        }
+        if !ok {
+            return self.refused_real(F, vrs, values);
         }
         for (&vr, &value) in vrs.iter().zip(values) {
-            let field = self.layout.reals[vr as usize].field;
-            *field(&mut self.model) = value;
+            // Every `vr` was found in the table by the loop above.
+            if let Some(slot) = reals.get(vr as usize) {
+                *(slot.field)(&mut self.model) = value;
+            }
         }
         self.layer.outputs_stale = true;
         fmi2Status::fmi2OK
+    }
+
+    /// The error of a refused `fmi2SetReal`: the first unknown, unsettable or rejected value.
+    #[cold]
+    #[inline(never)]
+    fn refused_real(&self, function: &str, vrs: &[fmi2ValueReference], values: &[fmi2Real]) -> fmi2Status {
+        let state = self.layer.state.bit();
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let Some(slot) = self.layout.reals.get(vr as usize) else {
+                return self.unknown_vr(function, "Real", vr, self.layout.reals.len());
+            };
+            if slot.settable & state == 0 {
+                return self.not_settable(function, slot.variable, slot.settable);
+            }
+            if !(value >= slot.lo && value <= slot.hi) {
+                let min = slot.variable.min.unwrap_or(f64::NEG_INFINITY);
+                let max = slot.variable.max.unwrap_or(f64::INFINITY);
+                return self.rejected_value(function, &slot.variable.name, value, min, max);
+            }
+        }
+        // Unreachable when called after a failed check; report it rather than panic.
+        self.fail(fmi2Status::fmi2Error, function, "internal error: refused values passed every check")
     }
 
     pub(crate) fn set_integer(&mut self, vrs: &[fmi2ValueReference], values: &[fmi2Integer]) -> fmi2Status {

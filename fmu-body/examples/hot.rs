@@ -1,5 +1,8 @@
-//! Profiling driver: `hot <steps> <euler|heun|rk4> <swing|standing>` runs the core for that many
-//! 1 ms steps (for `perf`/`callgrind`; the numbers that count come from the criterion bench).
+//! Profiling driver: `hot <steps> <euler|heun|rk4> <swing|standing> [baseline]` runs the core for
+//! that many 1 ms steps (for `perf`/`callgrind`; the numbers that count come from the criterion
+//! bench). `baseline` takes the SSE2 path without dispatch, for tools that do not decode every
+//! AVX2 instruction (valgrind 3.19); `outputs` (after `baseline` or `dispatch`) also computes
+//! every output after each step, as a master reading all of them makes the FMU do.
 use fmu_body::{scenario, Body, BodyModel, Method};
 fn main() {
     let mut args = std::env::args().skip(1);
@@ -13,6 +16,9 @@ fn main() {
         _ => Method::Heun,
     };
     let standing = args.next().as_deref() == Some("standing");
+    let baseline = args.next().as_deref() == Some("baseline");
+    let outputs = args.next().as_deref() == Some("outputs");
+    let mut checksum = 0.0;
     let s = if standing {
         scenario::standing()
     } else {
@@ -30,9 +36,18 @@ fn main() {
             let v = std::array::from_fn(|j| b.state.qd[3 + j]);
             b.torque = scenario::hold_posture(&a, &v, &target);
         }
-        if b.step(1e-3).is_err() {
+        if baseline {
+            b.substep_baseline(1e-3);
+        } else if b.step(1e-3).is_err() {
             break;
         }
+        if outputs {
+            checksum += b.outputs().com[1];
+        }
     }
-    println!("{:?} per step, hip_l = {}", t0.elapsed() / n, b.state.q[3]);
+    println!(
+        "{:?} per step, hip_l = {}, output checksum {checksum}",
+        t0.elapsed() / n,
+        b.state.q[3]
+    );
 }

@@ -40,7 +40,7 @@ use nalgebra::{Matrix2, Matrix2x3, Matrix3, SMatrix, SVector, Vector2, Vector3};
 use crate::contact::{friction_force, normal_force, slide_anchor};
 use crate::fastmath::{exp_n, sin_cos_n};
 use crate::model::{dof, BodyModel, NC, NJ, NQ};
-use crate::params::PassiveJointParams;
+use crate::params::{PassiveJointParams, StopParams};
 
 /// A vector of generalised coordinates, velocities, accelerations or forces.
 pub type VectorQ = SVector<f64, NQ>;
@@ -264,7 +264,12 @@ pub fn passive_energy(p: &PassiveJointParams, theta: f64) -> f64 {
 #[inline(always)]
 fn stop_excursion(model: &BodyModel, p: &PassiveJointParams, theta: f64) -> (f64, f64) {
     let margin = model.params.stops.margin;
-    let (lower, upper) = (p.theta_min - margin, p.theta_max + margin);
+    excursion_between(p.theta_min - margin, p.theta_max + margin, theta)
+}
+
+/// [`stop_excursion`] for stops at `lower` and `upper` (rad).
+#[inline(always)]
+fn excursion_between(lower: f64, upper: f64, theta: f64) -> (f64, f64) {
     if theta > upper {
         (theta - upper, 1.0)
     } else if theta < lower {
@@ -277,11 +282,15 @@ fn stop_excursion(model: &BodyModel, p: &PassiveJointParams, theta: f64) -> (f64
 /// Torque (N·m) of the physical stop of a joint: `−sign·max(0, k·e·(1 + c·ė))` beyond a stop.
 #[inline(always)]
 pub fn stop_torque(model: &BodyModel, p: &PassiveJointParams, theta: f64, omega: f64) -> f64 {
-    let (excursion, side) = stop_excursion(model, p, theta);
+    stop_torque_of(&model.params.stops, stop_excursion(model, p, theta), omega)
+}
+
+/// [`stop_torque`] from the joint's `(excursion, side)`.
+#[inline(always)]
+fn stop_torque_of(s: &StopParams, (excursion, side): (f64, f64), omega: f64) -> f64 {
     if side == 0.0 {
         return 0.0;
     }
-    let s = &model.params.stops;
     -side * (s.stiffness * excursion * (1.0 + s.damping * side * omega)).max(0.0)
 }
 
@@ -344,8 +353,11 @@ pub fn joint_torques(model: &BodyModel, q: &VectorQ, qd: &VectorQ) -> JointTorqu
         }
     }
     if p.stops.enabled {
+        // `stop_torque` with the stop angles precomputed in the model.
+        let c = &model.passive;
         for j in 0..NJ {
-            out.stop[j] = stop_torque(model, p.passive.joint(j % 3), theta(j), qd[dof::HIP_L + j]);
+            let excursion = excursion_between(c.stop_lower[j], c.stop_upper[j], theta(j));
+            out.stop[j] = stop_torque_of(&p.stops, excursion, qd[dof::HIP_L + j]);
         }
     }
     out

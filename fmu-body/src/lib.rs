@@ -36,4 +36,4 @@ pub mod simulation;
 
 pub use model::{dof, BodyModel, JOINT_NAMES, NC, NJ, NQ};
 pub use params::{BodyParams, Method, ParamError};
-pub use simulation::{Body, BodyState, Outputs, StepError};
+pub use simulation::{Body, BodyState, OutputGroup, Outputs, StepError};

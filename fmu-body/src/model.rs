@@ -67,6 +67,9 @@ pub struct PassiveConstants {
     pub m_min: [f64; NJ],
     pub m_max: [f64; NJ],
     pub damping: [f64; NJ],
+    /// Angles (rad) of the physical stops, `θmin − margin` and `θmax + margin`.
+    pub stop_lower: [f64; NJ],
+    pub stop_upper: [f64; NJ],
 }
 
 /// The constant model: parameters and derived constants.
@@ -115,6 +118,8 @@ impl BodyModel {
             m_min: [0.0; NJ],
             m_max: [0.0; NJ],
             damping: [0.0; NJ],
+            stop_lower: [0.0; NJ],
+            stop_upper: [0.0; NJ],
         };
         for j in 0..NJ {
             // −Pmin·(θ − θmin) and −Pmax·(θmax − θ).
@@ -126,6 +131,8 @@ impl BodyModel {
             passive.m_min[j] = p.m_min;
             passive.m_max[j] = p.m_max;
             passive.damping[j] = p.damping;
+            passive.stop_lower[j] = p.theta_min - params.stops.margin;
+            passive.stop_upper[j] = p.theta_max + params.stops.margin;
         }
         let t = &s.trunk;
         Ok(BodyModel {

@@ -1,13 +1,15 @@
 //! The mutable simulation data (MuJoCo's `mjData`) and the fixed-step integrator.
 
+use nalgebra::{Vector2, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::dynamics::{
-    acceleration, back_energy, forward, kinematics, passive_energy, stop_energy, Evaluation,
-    VectorQ,
+    acceleration, back_energy, contact_forces, forward, joint_torques, kinematics, mass_matrix,
+    stop_energy, ContactForce, Evaluation, Kinematics, MassMatrix, VectorQ,
 };
 use crate::model::{dof, BodyModel, NC, NJ, NQ};
-use crate::params::Method;
+use crate::fastmath::exp_n;
+use crate::params::{Method, PassiveParams};
 
 /// Why a step was refused. The body keeps the state it had before the step.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -57,6 +59,51 @@ pub struct Outputs {
     /// back spring, ground springs (k·δ⁴/4) and friction bristles (½k_t·s²), each counted
     /// only while that element is enabled. Total energy never increases without input torque.
     pub potential_energy: f64,
+}
+
+/// The derived outputs in two groups that need different parts of the dynamics pipeline
+/// (see [`Body::derived_outputs`]); the plain state values are [`Body::state_outputs`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum OutputGroup {
+    /// Kinematics, joint and contact forces: centre of mass, heel and toe positions, ground
+    /// reaction forces, passive joint torques.
+    Motion,
+    /// Kinematics and mass matrix: kinetic and potential energy.
+    Energy,
+}
+
+/// [`crate::dynamics::passive_energy`] of the six leg joints at `q`, with the twelve exponentials in one
+/// vectorised batch ([`exp_n`], within 2 ulp of `f64::exp`).
+fn passive_energies(passive: &PassiveParams, q: &[f64; NQ]) -> [f64; NJ] {
+    let theta = |j: usize| q[dof::HIP_L + j];
+    let mut args = [0.0; 2 * NJ];
+    for j in 0..NJ {
+        let c = passive.joint(j % 3);
+        args[j] = -c.p_min * (theta(j) - c.theta_min);
+        args[NJ + j] = -c.p_max * (c.theta_max - theta(j));
+    }
+    let e = exp_n(args);
+    std::array::from_fn(|j| {
+        let c = passive.joint(j % 3);
+        let low = if c.p_min > 0.0 {
+            c.m_min / c.p_min * e[j]
+        } else {
+            -c.m_min * (theta(j) - c.theta_min)
+        };
+        let high = if c.p_max > 0.0 {
+            c.m_max / c.p_max * e[NJ + j]
+        } else {
+            c.m_max * (theta(j) - c.theta_max)
+        };
+        low + high
+    })
+}
+
+/// Whether every element is finite, without early exit so that the check vectorises (it runs
+/// once per communication step over the whole state).
+#[inline(always)]
+fn all_finite<const N: usize>(values: &[f64; N]) -> bool {
+    values.iter().fold(true, |finite, v| finite & v.is_finite())
 }
 
 /// The body: constant model, integrated state and the exoskeleton torques held over a step.
@@ -114,14 +161,8 @@ impl Body {
             self.substep(rest);
         }
         self.state.time = saved.time + h;
-        if self
-            .state
-            .q
-            .iter()
-            .chain(self.state.qd.iter())
-            .chain(self.state.anchors.iter())
-            .all(|v| v.is_finite())
-        {
+        let s = &self.state;
+        if all_finite(&s.q) & all_finite(&s.qd) & all_finite(&s.anchors) {
             Ok(())
         } else {
             let time = self.state.time;
@@ -230,23 +271,49 @@ impl Body {
 
     /// Kinetic energy `½ żᵀ M_z ż` (J).
     pub fn kinetic_energy(&self, eval: &Evaluation) -> f64 {
-        let t = crate::dynamics::absolute_from_joint();
-        let zd = t * VectorQ::from(self.state.qd);
-        0.5 * zd.dot(&(eval.mass_matrix.absolute() * zd))
+        self.kinetic_energy_of(&eval.mass_matrix)
+    }
+
+    /// `½ żᵀ M_z ż` over the arrow-shaped blocks of `mass_matrix` (no 9×9 product): pelvis
+    /// `m|v|²`, trunk `I_t ω_t² + 2 ω_t M_Pt·v`, and per leg `ωᵀ D ω + 2 v·(M_Pφ ω)` with `ω`
+    /// the absolute segment velocities `ż = T q̇`.
+    fn kinetic_energy_of(&self, mass_matrix: &MassMatrix) -> f64 {
+        let qd = &self.state.qd;
+        let v = Vector2::new(qd[dof::PELVIS_X], qd[dof::PELVIS_Y]);
+        let trunk_omega = qd[dof::BACK];
+        let mut twice = mass_matrix.total_mass * v.norm_squared()
+            + trunk_omega * (mass_matrix.trunk_inertia * trunk_omega + 2.0 * mass_matrix.trunk_coupling.dot(&v));
+        for leg in 0..2 {
+            let b = dof::leg(leg);
+            let w1 = qd[b];
+            let w2 = w1 + qd[b + 1];
+            let omega = Vector3::new(w1, w2, w2 + qd[b + 2]);
+            twice += omega.dot(&(mass_matrix.legs[leg] * omega))
+                + 2.0 * v.dot(&(mass_matrix.leg_coupling[leg] * omega));
+        }
+        0.5 * twice
     }
 
     /// Potential energy (J), see [`Outputs::potential_energy`].
     pub fn potential_energy(&self, eval: &Evaluation) -> f64 {
+        self.potential_energy_of(&eval.kinematics)
+    }
+
+    fn potential_energy_of(&self, kin: &Kinematics) -> f64 {
         let m = &self.model;
         let p = &m.params;
-        let kin = &eval.kinematics;
         let mut energy = p.gravity * m.total_mass * kin.center_of_mass(m).y;
         energy += back_energy(m, self.state.q[dof::BACK]);
-        for j in 0..NJ {
+        let passive = if p.passive.enabled {
+            passive_energies(&p.passive, &self.state.q)
+        } else {
+            [0.0; NJ]
+        };
+        for (j, passive) in passive.iter().enumerate() {
             let constants = p.passive.joint(j % 3);
             let theta = self.state.q[dof::HIP_L + j];
             if p.passive.enabled {
-                energy += passive_energy(constants, theta);
+                energy += passive;
             }
             if p.stops.enabled {
                 energy += stop_energy(m, constants, theta);
@@ -265,32 +332,76 @@ impl Body {
         energy
     }
 
-    /// Every published value at the present state.
-    pub fn outputs(&mut self) -> Outputs {
-        let eval = self.evaluate();
-        let kin = &eval.kinematics;
+    /// Kinematics at the present state, with the friction anchors slid to the friction limit
+    /// (idempotent, and what the next step does first) so that the ground forces and the
+    /// friction springs' energy read from them are the ones the next step starts from.
+    fn kinematics_with_slid_anchors(&mut self) -> (Kinematics, [ContactForce; NC]) {
+        let q = VectorQ::from(self.state.q);
+        let qd = VectorQ::from(self.state.qd);
+        let kin = kinematics(&self.model, &q, &qd);
+        let contacts = contact_forces(&self.model, &kin, &mut self.state.anchors, true);
+        (kin, contacts)
+    }
+
+    /// Copies the outputs that are plain state values (joint angles and velocities, pelvis,
+    /// back) into `out`.
+    pub fn state_outputs(&self, out: &mut Outputs) {
         let s = &self.state;
-        let mut out = Outputs {
-            pelvis: [s.q[dof::PELVIS_X], s.q[dof::PELVIS_Y]],
-            pelvis_velocity: [s.qd[dof::PELVIS_X], s.qd[dof::PELVIS_Y]],
-            back_angle: s.q[dof::BACK],
-            passive_torque: eval.joints.passive,
-            ..Default::default()
-        };
         out.angle.copy_from_slice(&s.q[dof::HIP_L..]);
         out.velocity.copy_from_slice(&s.qd[dof::HIP_L..]);
-        let com = kin.center_of_mass(&self.model);
-        out.com = [com.x, com.y];
-        for leg in 0..2 {
-            let heel = kin.contact_position(leg, 0);
-            let toe = kin.contact_position(leg, 1);
-            out.heel[leg] = [heel.x, heel.y];
-            out.toe[leg] = [toe.x, toe.y];
-            let (a, b) = (&eval.contacts[2 * leg], &eval.contacts[2 * leg + 1]);
-            out.grf[leg] = [a.tangential + b.tangential, a.normal + b.normal];
+        out.pelvis = [s.q[dof::PELVIS_X], s.q[dof::PELVIS_Y]];
+        out.pelvis_velocity = [s.qd[dof::PELVIS_X], s.qd[dof::PELVIS_Y]];
+        out.back_angle = s.q[dof::BACK];
+    }
+
+    /// Computes one group of derived outputs into `out`, leaving the others untouched; each
+    /// group runs only the part of the pipeline it needs (none runs the solve), so a master that
+    /// reads, say, only the ground forces pays for kinematics and contact alone. The values are
+    /// bit-identical to those of [`Body::outputs`].
+    pub fn derived_outputs(&mut self, group: OutputGroup, out: &mut Outputs) {
+        let (kin, contacts) = self.kinematics_with_slid_anchors();
+        self.derived_outputs_at(group, &kin, &contacts, out);
+    }
+
+    /// [`Body::derived_outputs`] from the kinematics and ground forces at the present state.
+    fn derived_outputs_at(
+        &self,
+        group: OutputGroup,
+        kin: &Kinematics,
+        contacts: &[ContactForce; NC],
+        out: &mut Outputs,
+    ) {
+        match group {
+            OutputGroup::Motion => {
+                let q = VectorQ::from(self.state.q);
+                let qd = VectorQ::from(self.state.qd);
+                out.passive_torque = joint_torques(&self.model, &q, &qd).passive;
+                let com = kin.center_of_mass(&self.model);
+                out.com = [com.x, com.y];
+                for leg in 0..2 {
+                    let heel = kin.contact_position(leg, 0);
+                    let toe = kin.contact_position(leg, 1);
+                    out.heel[leg] = [heel.x, heel.y];
+                    out.toe[leg] = [toe.x, toe.y];
+                    let (a, b) = (&contacts[2 * leg], &contacts[2 * leg + 1]);
+                    out.grf[leg] = [a.tangential + b.tangential, a.normal + b.normal];
+                }
+            }
+            OutputGroup::Energy => {
+                out.kinetic_energy = self.kinetic_energy_of(&mass_matrix(&self.model, kin));
+                out.potential_energy = self.potential_energy_of(kin);
+            }
         }
-        out.kinetic_energy = self.kinetic_energy(&eval);
-        out.potential_energy = self.potential_energy(&eval);
+    }
+
+    /// Every published value at the present state.
+    pub fn outputs(&mut self) -> Outputs {
+        let mut out = Outputs::default();
+        self.state_outputs(&mut out);
+        let (kin, contacts) = self.kinematics_with_slid_anchors();
+        for group in [OutputGroup::Motion, OutputGroup::Energy] {
+            self.derived_outputs_at(group, &kin, &contacts, &mut out);
+        }
         out
     }
 }

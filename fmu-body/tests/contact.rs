@@ -149,3 +149,34 @@ fn a_loaded_foot_stands_still() {
     assert!(drift < 1e-3, "feet drifted {drift} m over 2 s");
     assert!(deepest < 0.02, "sank {deepest} m");
 }
+
+/// The output groups run only parts of the pipeline (no solve) yet give exactly the values of
+/// one full pass of it, whichever group is asked for first.
+#[test]
+fn derived_output_groups_equal_the_full_pipeline() {
+    use fmu_body::OutputGroup;
+    let s = fmu_body::scenario::standing();
+    let mut b = Body::new(BodyModel::new(s.params).unwrap(), 0.0, s.q0, s.qd0);
+    for _ in 0..300 {
+        b.step(1e-3).unwrap();
+    }
+    let mut energy_first = b.clone();
+    let eval = b.evaluate();
+    let full = b.outputs();
+    assert_eq!(full.passive_torque, eval.joints.passive);
+    assert_eq!(full.kinetic_energy, b.kinetic_energy(&eval));
+    assert_eq!(full.potential_energy, b.potential_energy(&eval));
+    let com = eval.kinematics.center_of_mass(&b.model);
+    assert_eq!(full.com, [com.x, com.y]);
+    for leg in 0..2 {
+        let (heel, toe) = (&eval.contacts[2 * leg], &eval.contacts[2 * leg + 1]);
+        assert_eq!(full.grf[leg], [heel.tangential + toe.tangential, heel.normal + toe.normal]);
+    }
+    assert!(full.grf[0][1] + full.grf[1][1] > 100.0, "standing on the ground");
+    let mut grouped = Outputs::default();
+    energy_first.state_outputs(&mut grouped);
+    energy_first.derived_outputs(OutputGroup::Energy, &mut grouped);
+    energy_first.derived_outputs(OutputGroup::Motion, &mut grouped);
+    assert_eq!(grouped, full);
+    assert_eq!(energy_first.state, b.state, "the anchors slid the same way");
+}

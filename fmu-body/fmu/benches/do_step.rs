@@ -1,6 +1,8 @@
 //! One co-simulation communication step through the FMU's C entry points, as the master does
 //! it: set the six torques, `fmi2DoStep(1 ms)`, get the twelve joint angles and velocities.
 //! 1 ms of simulated time per iteration, so the real-time factor is 1 ms / (time per iteration).
+//! `standing_all_outputs` also reads every Real output each step, as a master that records
+//! them does (it pays for the derived outputs: centre of mass, ground forces, energies…).
 //!
 //! `cargo bench -p body-fmu -- --warm-up-time 1 --measurement-time 3`
 
@@ -11,7 +13,9 @@ use std::hint::black_box;
 
 use common::{vr, Fmu, JOINTS};
 use criterion::{criterion_group, criterion_main, Criterion};
+use body::BodyFmu;
 use fmi_export::types::fmi2Status;
+use fmi_export::{Causality, FmiType, FmuModel};
 use fmu_body::scenario;
 
 fn start(s: &scenario::Scenario) -> Fmu {
@@ -34,9 +38,16 @@ fn communication_step(c: &mut Criterion) {
         .map(|j| vr(&format!("{j}.angle")))
         .chain(JOINTS.iter().map(|j| vr(&format!("{j}.velocity"))))
         .collect();
-    for (name, s, hold) in [
-        ("swing", scenario::swing(), false),
-        ("standing", scenario::standing(), true),
+    let output_vrs: Vec<u32> = BodyFmu::variables()
+        .iter()
+        .filter(|v| v.fmi_type() == FmiType::Real && v.causality == Causality::Output)
+        .map(|v| vr(&v.name))
+        .collect();
+    let mut outputs = vec![0.0; output_vrs.len()];
+    for (name, s, hold, read_all) in [
+        ("swing", scenario::swing(), false, false),
+        ("standing", scenario::standing(), true, false),
+        ("standing_all_outputs", scenario::standing(), true, true),
     ] {
         let mut fmu = start(&s);
         let target: [f64; 6] = std::array::from_fn(|j| s.q0[3 + j]);
@@ -56,6 +67,10 @@ fn communication_step(c: &mut Criterion) {
                 assert_eq!(fmu.step(1e-3), fmi2Status::fmi2OK);
                 fmu.get_real(&state_vrs, &mut state);
                 black_box(&state);
+                if read_all {
+                    fmu.get_real(&output_vrs, &mut outputs);
+                    black_box(&outputs);
+                }
             })
         });
         if hold {

@@ -6,16 +6,20 @@
 //!
 //! * Start values are the passive swing of SPEC 5.1, so `fmpy simulate body.fmu` shows it.
 //! * Outputs read straight from the state (joint angles and velocities, pelvis, back) are copied
-//!   after every step; the derived ones (centre of mass, ground forces, heel and toe, energies,
-//!   passive torques) need one more pass of the dynamics, so they are computed when first read
-//!   after a step and cached: a master that reads only the joint states does not pay for them.
-//!   None depends directly on the inputs.
+//!   after every step; the derived ones need part of another pass of the dynamics, so they are
+//!   computed when first read after a step and cached, per [`OutputGroup`]: centre of mass,
+//!   heel and toe, ground forces and passive torques (kinematics and contact) apart from the
+//!   energies (mass matrix). A master that reads only the joint states pays for neither, one
+//!   that reads the ground forces does not pay for the energies. None depends directly on the
+//!   inputs.
 //! * `ground.height` is tunable (it can change between steps); every other parameter is fixed.
 
 use std::sync::OnceLock;
 
 use fmi_export::{Causality, DefaultExperiment, FmuModel, ModelError, Variability, Variable};
-use fmu_body::{dof, scenario, Body, BodyModel, BodyParams, Method, Outputs, JOINT_NAMES, NJ, NQ};
+use fmu_body::{
+    dof, scenario, Body, BodyModel, BodyParams, Method, OutputGroup, Outputs, JOINT_NAMES, NJ, NQ,
+};
 use serde::{Deserialize, Serialize};
 
 fmi_export::export_fmi2!(BodyFmu);
@@ -36,9 +40,20 @@ pub struct BodyFmu {
     pub outputs: Outputs,
     /// The running body, `None` until `initialize`.
     body: Option<Body>,
-    /// The derived outputs are older than the state.
-    derived_stale: bool,
+    /// Bits of the [`OutputGroup`]s whose outputs are older than the state.
+    derived_stale: u8,
 }
+
+/// The bit of `group` in [`BodyFmu::derived_stale`].
+const fn stale_bit(group: OutputGroup) -> u8 {
+    match group {
+        OutputGroup::Motion => 1,
+        OutputGroup::Energy => 2,
+    }
+}
+
+/// Every group stale.
+const ALL_STALE: u8 = stale_bit(OutputGroup::Motion) | stale_bit(OutputGroup::Energy);
 
 impl BodyFmu {
     /// A body built from the present parameters and start values.
@@ -75,27 +90,49 @@ impl BodyFmu {
         o.pelvis = [q[dof::PELVIS_X], q[dof::PELVIS_Y]];
         o.pelvis_velocity = [qd[dof::PELVIS_X], qd[dof::PELVIS_Y]];
         o.back_angle = q[dof::BACK];
-        self.derived_stale = true;
+        self.derived_stale = ALL_STALE;
     }
 
-    /// Computes every output if the derived ones are stale. Before `initialize` they describe
-    /// the start values (all zero if the parameters are invalid).
-    fn refresh_derived(&mut self) {
-        if !self.derived_stale {
+    /// Computes the outputs of `group` if they are stale. Before `initialize` they describe the
+    /// start values (all zero if the parameters are invalid).
+    #[inline]
+    fn refresh_derived(&mut self, group: OutputGroup) {
+        let bit = stale_bit(group);
+        if self.derived_stale & bit == 0 {
             return;
         }
-        self.derived_stale = false;
-        let outputs = match &mut self.body {
-            Some(body) => {
-                body.torque = self.torque;
-                body.outputs()
-            }
-            None => match self.build_body(0.0) {
-                Ok(mut body) => body.outputs(),
-                Err(_) => Outputs::default(),
-            },
-        };
-        self.outputs = outputs;
+        self.derived_stale &= !bit;
+        match &mut self.body {
+            Some(body) => body.derived_outputs(group, &mut self.outputs),
+            None => self.derived_before_initialization(group),
+        }
+    }
+
+    /// The rare read of a derived output in Initialization Mode: from a body built from the
+    /// start values, which is then dropped.
+    #[cold]
+    fn derived_before_initialization(&mut self, group: OutputGroup) {
+        match self.build_body(0.0) {
+            Ok(mut body) => body.derived_outputs(group, &mut self.outputs),
+            Err(_) => copy_group(group, &Outputs::default(), &mut self.outputs),
+        }
+    }
+}
+
+/// Copies the outputs of `group` from `from` to `to`.
+fn copy_group(group: OutputGroup, from: &Outputs, to: &mut Outputs) {
+    match group {
+        OutputGroup::Motion => {
+            to.passive_torque = from.passive_torque;
+            to.com = from.com;
+            to.grf = from.grf;
+            to.heel = from.heel;
+            to.toe = from.toe;
+        }
+        OutputGroup::Energy => {
+            to.kinetic_energy = from.kinetic_energy;
+            to.potential_energy = from.potential_energy;
+        }
     }
 }
 
@@ -121,22 +158,22 @@ fn parameter(
     table.len() - 1
 }
 
-/// Adds a Real output; `derived` ones are computed on demand.
+/// Adds a Real output; derived ones (`Some(group)`) are computed on demand.
 fn output(
     table: &mut Table,
     name: &str,
     unit: &str,
     description: &str,
-    derived: bool,
+    derived: Option<OutputGroup>,
     field: impl Fn(&mut Outputs) -> &mut f64 + Send + Sync + 'static,
 ) {
-    let v = if derived {
+    let v = if let Some(group) = derived {
         Variable::real(
             name,
             Causality::Output,
             Variability::Continuous,
             move |m: &mut BodyFmu| {
-                m.refresh_derived();
+                m.refresh_derived(group);
                 field(&mut m.outputs)
             },
         )
@@ -173,7 +210,7 @@ fn build_table() -> Table {
             &format!("{joint}.angle"),
             "rad",
             "joint angle",
-            false,
+            None,
             move |o| &mut o.angle[j],
         );
         output(
@@ -181,7 +218,7 @@ fn build_table() -> Table {
             &format!("{joint}.velocity"),
             "rad/s",
             "joint angular velocity",
-            false,
+            None,
             move |o| &mut o.velocity[j],
         );
         output(
@@ -189,14 +226,14 @@ fn build_table() -> Table {
             &format!("{joint}.passive_torque"),
             "N.m",
             "passive tissue torque applied to the joint (-T of Eq. 1)",
-            true,
+            Some(OutputGroup::Motion),
             move |o| &mut o.passive_torque[j],
         );
     }
-    output(&mut t, "pelvis.x", "m", "hip centre, forward", false, |o| {
+    output(&mut t, "pelvis.x", "m", "hip centre, forward", None, |o| {
         &mut o.pelvis[0]
     });
-    output(&mut t, "pelvis.y", "m", "hip centre, height", false, |o| {
+    output(&mut t, "pelvis.y", "m", "hip centre, height", None, |o| {
         &mut o.pelvis[1]
     });
     output(
@@ -204,7 +241,7 @@ fn build_table() -> Table {
         "pelvis.vx",
         "m/s",
         "hip centre forward velocity",
-        false,
+        None,
         |o| &mut o.pelvis_velocity[0],
     );
     output(
@@ -212,7 +249,7 @@ fn build_table() -> Table {
         "pelvis.vy",
         "m/s",
         "hip centre vertical velocity",
-        false,
+        None,
         |o| &mut o.pelvis_velocity[1],
     );
     output(
@@ -220,7 +257,7 @@ fn build_table() -> Table {
         "back.angle",
         "rad",
         "trunk pitch relative to the pelvis",
-        false,
+        None,
         |o| &mut o.back_angle,
     );
     output(
@@ -228,7 +265,7 @@ fn build_table() -> Table {
         "com.x",
         "m",
         "whole-body centre of mass, forward",
-        true,
+        Some(OutputGroup::Motion),
         |o| &mut o.com[0],
     );
     output(
@@ -236,7 +273,7 @@ fn build_table() -> Table {
         "com.y",
         "m",
         "whole-body centre of mass, height",
-        true,
+        Some(OutputGroup::Motion),
         |o| &mut o.com[1],
     );
     for (leg, side) in ["l", "r"].iter().enumerate() {
@@ -245,7 +282,7 @@ fn build_table() -> Table {
             &format!("grf_{side}.x"),
             "N",
             "ground reaction force on the foot, forward",
-            true,
+            Some(OutputGroup::Motion),
             move |o| &mut o.grf[leg][0],
         );
         output(
@@ -253,7 +290,7 @@ fn build_table() -> Table {
             &format!("grf_{side}.y"),
             "N",
             "ground reaction force on the foot, up",
-            true,
+            Some(OutputGroup::Motion),
             move |o| &mut o.grf[leg][1],
         );
     }
@@ -263,7 +300,7 @@ fn build_table() -> Table {
             &format!("heel_{side}.x"),
             "m",
             "heel contact point",
-            true,
+            Some(OutputGroup::Motion),
             move |o| &mut o.heel[leg][0],
         );
         output(
@@ -271,7 +308,7 @@ fn build_table() -> Table {
             &format!("heel_{side}.y"),
             "m",
             "heel contact point",
-            true,
+            Some(OutputGroup::Motion),
             move |o| &mut o.heel[leg][1],
         );
         output(
@@ -279,7 +316,7 @@ fn build_table() -> Table {
             &format!("toe_{side}.x"),
             "m",
             "toe contact point",
-            true,
+            Some(OutputGroup::Motion),
             move |o| &mut o.toe[leg][0],
         );
         output(
@@ -287,11 +324,11 @@ fn build_table() -> Table {
             &format!("toe_{side}.y"),
             "m",
             "toe contact point",
-            true,
+            Some(OutputGroup::Motion),
             move |o| &mut o.toe[leg][1],
         );
     }
-    output(&mut t, "energy.kinetic", "J", "kinetic energy", true, |o| {
+    output(&mut t, "energy.kinetic", "J", "kinetic energy", Some(OutputGroup::Energy), |o| {
         &mut o.kinetic_energy
     });
     output(
@@ -299,7 +336,7 @@ fn build_table() -> Table {
         "energy.potential",
         "J",
         "gravity + elastic energy of the enabled passive tissues, stops, back spring, ground and friction springs",
-        true,
+        Some(OutputGroup::Energy),
         |o| &mut o.potential_energy,
     );
     // ---- start values
@@ -695,7 +732,7 @@ impl FmuModel for BodyFmu {
             torque: [0.0; NJ],
             outputs: Outputs::default(),
             body: None,
-            derived_stale: true,
+            derived_stale: ALL_STALE,
         };
         fmu.copy_state_outputs();
         fmu
