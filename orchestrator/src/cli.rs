@@ -36,6 +36,7 @@ pub struct ScenarioArgs {
 }
 
 pub fn run_scenario(args: ScenarioArgs) -> Result<(), Error> {
+    let walk = args.scenario == ScenarioKind::Walk;
     let options = ScenarioOptions {
         fmu_dir: args.fmu_dir.unwrap_or_else(locate::default_fmu_dir),
         data_dir: args.data_dir.or_else(locate::default_data_dir),
@@ -60,6 +61,13 @@ pub fn run_scenario(args: ScenarioArgs) -> Result<(), Error> {
             m.mean_speed(),
             outcome.fitness
         );
+    }
+    // Heel strikes and the correlation of a steady stride with Winter's (see `gait`).
+    if let (true, Some(dir)) = (walk, &options.data_dir) {
+        if let Ok(cycle) = crate::plots::NormativeCycle::load(dir) {
+            let summary = crate::gait::analyse(&simulation.recorder, &cycle, &crate::gait::GaitOptions::default())?;
+            print_gait(&summary);
+        }
     }
     for file in &report.files {
         println!("wrote {}", file.display());
@@ -197,6 +205,7 @@ pub fn run_optimize(args: OptimizeArgs) -> Result<(), Error> {
         .run()
         .map_err(pso_error)?;
     bar.finish_and_clear();
+    print_timing(&outcome.timing);
 
     let status = match outcome.status {
         pso::RunStatus::Completed => "completed",
@@ -207,7 +216,250 @@ pub fn run_optimize(args: OptimizeArgs) -> Result<(), Error> {
     if let Some(best) = outcome.best() {
         println!("best fitness {:.6} (iteration {}, particle {})", best.fitness, best.iteration, best.particle);
         let data_dir = args.data_dir.clone().or_else(locate::default_data_dir);
-        best_gait(&objective, &best.position, &run_path.join("best"), data_dir)?;
+        let summary = best_gait(&objective, &best.position, &run_path.join("best"), data_dir)?;
+        add_summary_to_best_json(&run_path, &summary)?;
+    }
+    Ok(())
+}
+
+/// Prints where a run's time went, its peak memory and the machine's load.
+fn print_timing(timing: &pso::RunTiming) {
+    let wall = timing.wall.as_secs_f64();
+    println!(
+        "wall {:.2} s: {} evaluations ({:.1} eval/s), evaluating {:.2} s, swarm update {:.3} s, recording {:.3} s; peak resident memory {}; load average {}",
+        wall,
+        timing.evaluations,
+        timing.evaluations as f64 / wall.max(1e-9),
+        timing.evaluation.as_secs_f64(),
+        timing.swarm_update.as_secs_f64(),
+        timing.recording.as_secs_f64(),
+        peak_resident_mib().map_or("unknown".to_owned(), |m| format!("{m:.1} MiB")),
+        load_average().unwrap_or_else(|| "unknown".to_owned()),
+    );
+}
+
+/// Peak resident set size of this process (MiB), from `/proc/self/status` (`VmHWM`; Linux).
+pub fn peak_resident_mib() -> Option<f64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kib: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kib / 1024.0)
+}
+
+/// The 1, 5 and 15 minute load averages (`/proc/loadavg`; Linux): other processes compete
+/// for the cores, so every timing is reported with them.
+pub fn load_average() -> Option<String> {
+    let text = std::fs::read_to_string("/proc/loadavg").ok()?;
+    Some(text.split_whitespace().take(3).collect::<Vec<_>>().join(" "))
+}
+
+/// `orchestrator bench-optimize`: the optimiser's benchmark (not run in CI).
+#[derive(Debug, Args)]
+pub struct BenchArgs {
+    /// Swarm size of the full run and of the speed-up runs.
+    #[arg(long, default_value_t = 60)]
+    pub particles: usize,
+    /// Iterations of the full run (0: skip it).
+    #[arg(long, default_value_t = 300)]
+    pub iterations: usize,
+    /// Worker threads of the full run; the speed-up is measured from 1 to this many.
+    #[arg(long, default_value_t = 2)]
+    pub threads: usize,
+    /// Iterations of each speed-up run (0: skip the speed-up measurement).
+    #[arg(long, default_value_t = 20)]
+    pub speedup_iterations: usize,
+    /// Fitness function: eq10, torque-power, speed-target.
+    #[arg(long, default_value = "eq10")]
+    pub fitness: crate::scoring::FitnessKind,
+    /// Random seed.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Update rule.
+    #[arg(long = "pso", value_enum, default_value = "spso2011")]
+    pub variant: PsoVariant,
+    /// Evaluate through the FMUs (the product) instead of in process (the default here).
+    #[arg(long)]
+    pub fmi: bool,
+    /// Directory with body.fmu and controller.fmu (default: <workspace>/target/fmu).
+    #[arg(long)]
+    pub fmu_dir: Option<PathBuf>,
+    /// Reference data for the best gait's analysis (default: <workspace>/../shared/data).
+    #[arg(long)]
+    pub data_dir: Option<PathBuf>,
+    /// Keep the runs and `bench.json` here (must not exist; default: a temporary directory).
+    #[arg(long)]
+    pub out_dir: Option<PathBuf>,
+}
+
+/// One timed optimisation of the benchmark.
+#[derive(Debug, serde::Serialize)]
+pub struct BenchRun {
+    pub particles: usize,
+    pub iterations: usize,
+    pub threads: usize,
+    pub wall_s: f64,
+    pub evaluations: u64,
+    pub evaluations_per_second: f64,
+    pub best_fitness: f64,
+    /// Load averages (1, 5, 15 min) before and after.
+    pub load_before: Option<String>,
+    pub load_after: Option<String>,
+}
+
+/// What `bench-optimize` measured (written to `<out_dir>/bench.json`).
+#[derive(Debug, serde::Serialize)]
+pub struct BenchReport {
+    pub in_process: bool,
+    pub fitness: crate::scoring::FitnessKind,
+    pub seed: u64,
+    pub cores: usize,
+    pub full: Option<BenchRun>,
+    /// Peak resident memory (MiB) after the full run (the speed-up runs are smaller).
+    pub peak_resident_mib: Option<f64>,
+    /// The full run's best gait.
+    pub best: Option<BestSummary>,
+    /// 1 thread, then `threads` threads, same seed and sizes.
+    pub speedup_runs: Vec<BenchRun>,
+    pub speedup: Option<f64>,
+    /// The speed-up runs gave identical histories (determinism across thread counts).
+    pub speedup_runs_identical: Option<bool>,
+}
+
+fn timed_run(
+    objective: &crate::optimize::WalkingObjective,
+    args: &BenchArgs,
+    iterations: usize,
+    threads: usize,
+    dir: &std::path::Path,
+) -> Result<(BenchRun, pso::RunOutcome), Error> {
+    let variant = match args.variant {
+        PsoVariant::Seed => pso::Variant::Seed(pso::SeedParams::default()),
+        PsoVariant::Spso2011 => pso::Variant::Spso2011(pso::Spso2011Params::default()),
+    };
+    let config = pso::PsoConfig::new(args.particles, iterations, args.seed).with_variant(variant);
+    let info = serde_json::to_value(&objective.settings).map_err(|e| Error::Optimize(e.to_string()))?;
+    let run_dir = pso::RunDir::create(dir).map_err(pso_error)?;
+    let load_before = load_average();
+    let outcome = pso::Pso::new(objective, config)
+        .map_err(pso_error)?
+        .run_dir(run_dir, info)
+        .threads(threads)
+        .stop_flag(&STOP)
+        .parameters(crate::optimize::WalkingObjective::named_parameters)
+        .run()
+        .map_err(pso_error)?;
+    let wall = outcome.timing.wall.as_secs_f64();
+    let run = BenchRun {
+        particles: args.particles,
+        iterations,
+        threads,
+        wall_s: wall,
+        evaluations: outcome.timing.evaluations,
+        evaluations_per_second: outcome.timing.evaluations as f64 / wall.max(1e-9),
+        best_fitness: outcome.best().map_or(f64::NAN, |b| b.fitness),
+        load_before,
+        load_after: load_average(),
+    };
+    println!(
+        "{} particles x {} iterations, {} thread(s): {:.2} s wall, {} evaluations ({:.1} eval/s), best fitness {:.6}; load {} -> {}",
+        run.particles,
+        run.iterations,
+        run.threads,
+        run.wall_s,
+        run.evaluations,
+        run.evaluations_per_second,
+        run.best_fitness,
+        run.load_before.as_deref().unwrap_or("?"),
+        run.load_after.as_deref().unwrap_or("?"),
+    );
+    Ok((run, outcome))
+}
+
+pub fn run_bench(args: BenchArgs) -> Result<(), Error> {
+    use crate::optimize::{ObjectiveSettings, WalkingObjective};
+    let settings = ObjectiveSettings {
+        fitness: args.fitness,
+        in_process: !args.fmi,
+        fmu_dir: args.fmu_dir.clone().unwrap_or_else(locate::default_fmu_dir),
+        step: 1e-3,
+        stop_time: crate::scoring::MAX_RUN_TIME,
+    };
+    let objective = WalkingObjective::new(settings)?;
+    // A temporary directory lives (and is removed) with `temporary`.
+    let (out_dir, temporary) = match &args.out_dir {
+        Some(dir) => {
+            if dir.exists() {
+                return Err(Error::Usage(format!("{} exists: give a new directory", dir.display())));
+            }
+            std::fs::create_dir_all(dir).map_err(|e| Error::io(format!("creating {}", dir.display()), e))?;
+            (dir.clone(), None)
+        }
+        None => {
+            let tmp = tempfile::tempdir().map_err(|e| Error::io("creating a temporary directory", e))?;
+            (tmp.path().to_owned(), Some(tmp))
+        }
+    };
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    println!(
+        "bench-optimize: {}, fitness {}, seed {}, {} cores; load average {}",
+        if args.fmi { "through the FMUs" } else { "in process" },
+        args.fitness,
+        args.seed,
+        cores,
+        load_average().unwrap_or_else(|| "unknown".into())
+    );
+    let mut report = BenchReport {
+        in_process: !args.fmi,
+        fitness: args.fitness,
+        seed: args.seed,
+        cores,
+        full: None,
+        peak_resident_mib: None,
+        best: None,
+        speedup_runs: Vec::new(),
+        speedup: None,
+        speedup_runs_identical: None,
+    };
+    if args.iterations > 0 {
+        let dir = out_dir.join("full");
+        let (run, outcome) = timed_run(&objective, &args, args.iterations, args.threads, &dir)?;
+        report.full = Some(run);
+        report.peak_resident_mib = peak_resident_mib();
+        println!(
+            "peak resident memory {}",
+            report.peak_resident_mib.map_or("unknown".to_owned(), |m| format!("{m:.1} MiB"))
+        );
+        if let Some(best) = outcome.best() {
+            let data_dir = args.data_dir.clone().or_else(locate::default_data_dir);
+            let summary = best_gait(&objective, &best.position, &dir.join("best"), data_dir)?;
+            add_summary_to_best_json(&dir, &summary)?;
+            report.best = Some(summary);
+        }
+    }
+    if args.speedup_iterations > 0 {
+        let mut histories = Vec::new();
+        for threads in [1, args.threads] {
+            let dir = out_dir.join(format!("speedup-{threads}-threads"));
+            let (run, _) = timed_run(&objective, &args, args.speedup_iterations, threads, &dir)?;
+            report.speedup_runs.push(run);
+            let history = dir.join(pso::RunDir::HISTORY);
+            histories.push(std::fs::read_to_string(&history).map_err(|e| Error::io(format!("reading {}", history.display()), e))?);
+        }
+        let speedup = report.speedup_runs[0].wall_s / report.speedup_runs[1].wall_s.max(1e-9);
+        let identical = histories[0] == histories[1];
+        println!(
+            "speed-up 1 -> {} threads: {speedup:.2}x; histories {}",
+            args.threads,
+            if identical { "identical" } else { "DIFFER" }
+        );
+        report.speedup = Some(speedup);
+        report.speedup_runs_identical = Some(identical);
+    }
+    let path = out_dir.join("bench.json");
+    let text = serde_json::to_string_pretty(&report).map_err(|e| Error::Optimize(e.to_string()))?;
+    std::fs::write(&path, text).map_err(|e| Error::io(format!("writing {}", path.display()), e))?;
+    if temporary.is_none() {
+        println!("wrote {}", path.display());
     }
     Ok(())
 }
@@ -233,14 +485,64 @@ fn fitness_plot(run_path: &std::path::Path, history: &[pso::IterationRecord]) ->
     crate::plots::fitness_curves(&run_path.join("fitness.png"), &iterations, &curves)
 }
 
+/// The replay of the best position: run outcome and gait analysis, written to
+/// `best/summary.json` and under `"summary"` in the run's `best.json`.
+#[derive(Debug, serde::Serialize)]
+pub struct BestSummary {
+    pub fitness: f64,
+    pub stop: crate::scoring::StopReason,
+    /// Walked the whole run without a stop rule firing.
+    pub completed: bool,
+    pub time_s: f64,
+    pub distance_m: f64,
+    #[serde(rename = "torque_active_Nms")]
+    pub torque_active_nms: f64,
+    pub mean_speed_mps: f64,
+    #[serde(rename = "positive_work_J")]
+    pub positive_work_j: f64,
+    /// Heel strikes, alternation and one steady cycle against Winter's (absent without the
+    /// reference data).
+    pub gait: Option<crate::gait::GaitSummary>,
+    /// The same parameters re-run at half the communication step (and so half the body's
+    /// internal step): a gait that only works at the optimised step exploits integration
+    /// error rather than walking.
+    pub half_step: StepCheck,
+}
+
+/// A re-run of the best parameters at another communication step.
+#[derive(Debug, serde::Serialize)]
+pub struct StepCheck {
+    pub step_s: f64,
+    pub completed: bool,
+    pub stop: crate::scoring::StopReason,
+    pub time_s: f64,
+    pub distance_m: f64,
+    pub fitness: f64,
+}
+
+/// Re-runs `position` with the objective's settings at communication step `step` (s).
+fn step_check(objective: &crate::optimize::WalkingObjective, position: &[f64], step: f64) -> Result<StepCheck, Error> {
+    let mut settings = objective.settings.clone();
+    settings.step = step;
+    let outcome = crate::optimize::WalkingObjective::new(settings)?.evaluator()?.evaluate(position)?;
+    Ok(StepCheck {
+        step_s: step,
+        completed: outcome.stop == crate::scoring::StopReason::Completed,
+        stop: outcome.stop,
+        time_s: outcome.metrics.time,
+        distance_m: outcome.metrics.distance,
+        fitness: outcome.fitness,
+    })
+}
+
 /// Re-runs the best position through the same system, writing its parameters, trajectory
-/// CSV and walking plots into `dir`.
+/// CSV, walking plots and [`BestSummary`] into `dir`.
 fn best_gait(
     objective: &crate::optimize::WalkingObjective,
     position: &[f64],
     dir: &std::path::Path,
     data_dir: Option<PathBuf>,
-) -> Result<(), Error> {
+) -> Result<BestSummary, Error> {
     std::fs::create_dir_all(dir).map_err(|e| Error::io(format!("creating {}", dir.display()), e))?;
     let params_path = dir.join("params.json");
     let text = serde_json::to_string_pretty(&crate::optimize::WalkingObjective::named_parameters(position))
@@ -261,16 +563,117 @@ fn best_gait(
         m.torque_active,
         m.mean_speed()
     );
+    let normative = data_dir.as_deref().and_then(|d| crate::plots::NormativeCycle::load(d).ok());
+    let gait = match &normative {
+        Some(cycle) => Some(crate::gait::analyse(&recorder, cycle, &crate::gait::GaitOptions::default())?),
+        None => None,
+    };
+    if let Some(g) = &gait {
+        print_gait(g);
+    }
+    // The overlay is aligned on the steady cycle's heel strike, at its stride time.
     let frequency = 1.0;
-    let overlay = data_dir.and_then(|d| {
-        let heel_strike = crate::plots::first_heel_strike(&recorder, 1.0, 50.0).unwrap_or(0.0);
-        crate::plots::NormativeOverlay::load(&d, 1.0 / frequency, heel_strike).ok()
+    let (period, heel_strike) = match gait.as_ref().and_then(|g| g.cycle.as_ref()) {
+        Some(c) => (c.duration_s, c.start_s),
+        None => (1.0 / frequency, crate::plots::first_heel_strike(&recorder, 1.0, 50.0).unwrap_or(0.0)),
+    };
+    let overlay = normative.map(|cycle| crate::plots::NormativeOverlay {
+        cycle,
+        period,
+        heel_strike,
     });
     crate::plots::joint_angles(&dir.join("walk_joint_angles.png"), "best gait", &recorder, overlay.as_ref())?;
     crate::plots::impedance(&dir.join("walk_impedance.png"), "best gait: θref, k, b", &recorder, None)?;
     let poses = crate::plots::poses(&recorder, 0.1)?;
     crate::plots::stick_figures(&dir.join("walk_stick_figures.png"), "best gait, every 0.1 s", &poses, 0.0)?;
     crate::plots::animation_html(&dir.join("walk_animation.html"), "best gait", &crate::plots::poses(&recorder, 0.02)?, 0.0)?;
+    if let Some(cycle) = gait.as_ref().and_then(|g| g.cycle.as_ref()) {
+        // One steady stride every 0.05 s, spread 0.4 m apart so that the figures do not overlap.
+        let stride: Vec<_> = crate::plots::poses(&recorder, 0.05)?
+            .into_iter()
+            .filter(|p| p.time >= cycle.start_s - 1e-9 && p.time <= cycle.start_s + cycle.duration_s + 1e-9)
+            .collect();
+        let title = format!("steady stride from {:.2} s, every 0.05 s (spread 0.4 m apart)", cycle.start_s);
+        crate::plots::stick_figures(&dir.join("walk_stride.png"), &title, &crate::plots::spread_poses(&stride, 0.4), 0.0)?;
+    }
+    let half_step = step_check(objective, position, objective.settings.step / 2.0)?;
+    println!(
+        "at half the step ({} s): {}; {:.3} s, distance {:.3} m, fitness {:.6}{}",
+        half_step.step_s,
+        half_step.stop,
+        half_step.time_s,
+        half_step.distance_m,
+        half_step.fitness,
+        if half_step.completed == (outcome.stop == crate::scoring::StopReason::Completed) {
+            ""
+        } else {
+            "  <- NOT robust to the step size"
+        }
+    );
+    let summary = BestSummary {
+        fitness: outcome.fitness,
+        completed: outcome.stop == crate::scoring::StopReason::Completed,
+        stop: outcome.stop.clone(),
+        time_s: m.time,
+        distance_m: m.distance,
+        torque_active_nms: m.torque_active,
+        mean_speed_mps: m.mean_speed(),
+        positive_work_j: m.positive_work,
+        gait,
+        half_step,
+    };
+    let path = dir.join("summary.json");
+    let text = serde_json::to_string_pretty(&summary).map_err(|e| Error::Optimize(e.to_string()))?;
+    std::fs::write(&path, text).map_err(|e| Error::io(format!("writing {}", path.display()), e))?;
     println!("wrote {}", dir.display());
-    Ok(())
+    Ok(summary)
+}
+
+fn print_gait(g: &crate::gait::GaitSummary) {
+    println!(
+        "gait: {} left / {} right heel strikes after start-up, {}, speed after start-up {:.3} m/s",
+        g.heel_strikes_left.len(),
+        g.heel_strikes_right.len(),
+        if g.alternating { "alternating" } else { "NOT alternating" },
+        g.speed_after_startup_mps
+    );
+    if let Some(c) = &g.cycle {
+        println!(
+            "steady cycle at {:.3} s: {:.3} s, stride {:.3} m, stance {:.0} %, double support {:.0} %",
+            c.start_s,
+            c.duration_s,
+            c.stride_length_m,
+            100.0 * c.stance_fraction,
+            100.0 * c.double_support_fraction
+        );
+        println!(
+            "correlation with Winter: hip r = {:.3}, knee r = {:.3}, ankle r = {:.3} (RMS {:.1}°, {:.1}°, {:.1}°)",
+            c.correlation.hip,
+            c.correlation.knee,
+            c.correlation.ankle,
+            c.rms_difference_deg.hip,
+            c.rms_difference_deg.knee,
+            c.rms_difference_deg.ankle
+        );
+    }
+}
+
+/// Adds `summary` under the key `"summary"` of the run's `best.json` (written by the
+/// optimiser; it ignores keys it does not know when it reads the file back).
+fn add_summary_to_best_json(run_path: &std::path::Path, summary: &BestSummary) -> Result<(), Error> {
+    let path = run_path.join(pso::RunDir::BEST);
+    let text = std::fs::read_to_string(&path).map_err(|e| Error::io(format!("reading {}", path.display()), e))?;
+    let mut best: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| Error::Optimize(format!("{}: {e}", path.display())))?;
+    let value = serde_json::to_value(summary).map_err(|e| Error::Optimize(e.to_string()))?;
+    match best.as_object_mut() {
+        Some(object) => {
+            object.insert("summary".into(), value);
+        }
+        None => return Err(Error::Optimize(format!("{}: not a JSON object", path.display()))),
+    }
+    let tmp = path.with_extension("json.tmp");
+    let text = serde_json::to_string_pretty(&best).map_err(|e| Error::Optimize(e.to_string()))?;
+    std::fs::write(&tmp, text).map_err(|e| Error::io(format!("writing {}", tmp.display()), e))?;
+    std::fs::rename(&tmp, &path).map_err(|e| Error::io(format!("replacing {}", path.display()), e))
 }

@@ -8,6 +8,7 @@
 //! * [`scoring`]: the stop rules and fitness functions of the walking evaluation.
 //! * [`walking`]: the walking evaluation the optimiser calls, over FMUs or in-process cores.
 //! * [`record`]: CSV recording (fmpy-compatible).
+//! * [`gait`]: heel strikes, a steady gait cycle and its correlation with Winter's.
 //!
 //! The CLI (`orchestrator simulate|scenario|optimize|check`) is a thin layer over these.
 
@@ -18,6 +19,7 @@
 pub mod cli;
 pub mod error;
 pub mod fmu;
+pub mod gait;
 pub mod locate;
 pub mod master;
 pub mod monolithic;

@@ -42,6 +42,9 @@ enum Command {
     Scenario(cli::ScenarioArgs),
     /// Tune the controller's 72 parameters by particle swarm optimisation.
     Optimize(cli::OptimizeArgs),
+    /// Benchmark the optimiser: the full default run, its peak memory, and the speed-up
+    /// from 1 thread to several (in process unless --fmi).
+    BenchOptimize(cli::BenchArgs),
 }
 
 #[derive(Args)]
@@ -77,6 +80,7 @@ fn main() -> ExitCode {
         Command::Inspect { fmu } => run_inspect(&fmu),
         Command::Scenario(args) => cli::run_scenario(args),
         Command::Optimize(args) => cli::run_optimize(args),
+        Command::BenchOptimize(args) => cli::run_bench(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -36,23 +36,27 @@ pub enum Flow {
 }
 
 /// Sees the system at every communication point, after the exchange and before the step.
+///
+/// `exchange` holds the values the exchange has just copied between the slaves at this
+/// point (see [`Exchange`]): an observer that needs a connected output should take it from
+/// there rather than ask the slave again (same value, one FMI call less per step).
 pub trait Observer {
-    fn observe(&mut self, time: f64, slaves: &mut [Box<dyn Slave>]) -> Result<Flow, SlaveError>;
+    fn observe(&mut self, time: f64, slaves: &mut [Box<dyn Slave>], exchange: &Exchange<'_>) -> Result<Flow, SlaveError>;
 }
 
 /// Observes nothing.
 pub struct NoObserver;
 
 impl Observer for NoObserver {
-    fn observe(&mut self, _time: f64, _slaves: &mut [Box<dyn Slave>]) -> Result<Flow, SlaveError> {
+    fn observe(&mut self, _time: f64, _slaves: &mut [Box<dyn Slave>], _exchange: &Exchange<'_>) -> Result<Flow, SlaveError> {
         Ok(Flow::Continue)
     }
 }
 
 impl<A: Observer, B: Observer> Observer for (A, B) {
-    fn observe(&mut self, time: f64, slaves: &mut [Box<dyn Slave>]) -> Result<Flow, SlaveError> {
-        let first = self.0.observe(time, slaves)?;
-        let second = self.1.observe(time, slaves)?;
+    fn observe(&mut self, time: f64, slaves: &mut [Box<dyn Slave>], exchange: &Exchange<'_>) -> Result<Flow, SlaveError> {
+        let first = self.0.observe(time, slaves, exchange)?;
+        let second = self.1.observe(time, slaves, exchange)?;
         Ok(if first == Flow::Stop || second == Flow::Stop {
             Flow::Stop
         } else {
@@ -62,8 +66,53 @@ impl<A: Observer, B: Observer> Observer for (A, B) {
 }
 
 impl<T: Observer + ?Sized> Observer for &mut T {
-    fn observe(&mut self, time: f64, slaves: &mut [Box<dyn Slave>]) -> Result<Flow, SlaveError> {
-        (**self).observe(time, slaves)
+    fn observe(&mut self, time: f64, slaves: &mut [Box<dyn Slave>], exchange: &Exchange<'_>) -> Result<Flow, SlaveError> {
+        (**self).observe(time, slaves, exchange)
+    }
+}
+
+/// Where a connected output's value lies in the exchange buffers: transfer index and
+/// position within it (see [`Exchange::locate`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ExchangeSlot {
+    transfer: usize,
+    position: usize,
+}
+
+/// Read-only view of the exchange buffers at a communication point: the output values read
+/// from each slave (by `fmi2GetReal`) and written to the connected inputs.
+#[derive(Debug, Clone, Copy)]
+pub struct Exchange<'a> {
+    transfers: &'a [Transfer],
+}
+
+impl<'a> Exchange<'a> {
+    pub fn new(transfers: &'a [Transfer]) -> Self {
+        Exchange { transfers }
+    }
+
+    /// No exchange (for observers run outside a master).
+    pub fn empty() -> Exchange<'static> {
+        Exchange { transfers: &[] }
+    }
+
+    /// The slot of output `value_reference` of slave `fmu`, if the exchange reads it.
+    pub fn locate(&self, fmu: usize, value_reference: u32) -> Option<ExchangeSlot> {
+        self.transfers.iter().enumerate().find_map(|(transfer, t)| {
+            if t.from != fmu {
+                return None;
+            }
+            t.from_refs
+                .iter()
+                .position(|&r| r == value_reference)
+                .map(|position| ExchangeSlot { transfer, position })
+        })
+    }
+
+    /// The value in `slot` (from [`Exchange::locate`] on the same exchange plan), if any.
+    #[inline]
+    pub fn get(&self, slot: ExchangeSlot) -> Option<f64> {
+        self.transfers.get(slot.transfer).and_then(|t| t.buffer.get(slot.position)).copied()
     }
 }
 
@@ -306,7 +355,7 @@ impl Master {
             }
             end.end_time = time;
             end.steps = k;
-            match observer.observe(time, &mut self.slaves) {
+            match observer.observe(time, &mut self.slaves, &Exchange::new(&self.transfers)) {
                 Ok(Flow::Continue) => {}
                 Ok(Flow::Stop) => {
                     end.stopped_by_observer = true;
@@ -541,7 +590,7 @@ pub(crate) mod tests {
     struct Trace(Vec<(f64, f64)>);
 
     impl Observer for Trace {
-        fn observe(&mut self, time: f64, slaves: &mut [Box<dyn Slave>]) -> Result<Flow, SlaveError> {
+        fn observe(&mut self, time: f64, slaves: &mut [Box<dyn Slave>], _exchange: &Exchange<'_>) -> Result<Flow, SlaveError> {
             let mut x = [0.0];
             slaves[0].get_real(&[0], &mut x)?;
             self.0.push((time, x[0]));
@@ -626,7 +675,7 @@ pub(crate) mod tests {
     struct StopAt(f64);
 
     impl Observer for StopAt {
-        fn observe(&mut self, time: f64, _slaves: &mut [Box<dyn Slave>]) -> Result<Flow, SlaveError> {
+        fn observe(&mut self, time: f64, _slaves: &mut [Box<dyn Slave>], _exchange: &Exchange<'_>) -> Result<Flow, SlaveError> {
             Ok(if time >= self.0 { Flow::Stop } else { Flow::Continue })
         }
     }

@@ -593,6 +593,38 @@ mod tests {
         }
     }
 
+    /// Passes an empty exchange to the probe inside, so that it reads every value itself.
+    struct WithoutExchange(crate::walking::WalkingProbe);
+
+    impl crate::master::Observer for WithoutExchange {
+        fn observe(
+            &mut self,
+            time: f64,
+            slaves: &mut [Box<dyn Slave>],
+            _exchange: &crate::master::Exchange<'_>,
+        ) -> Result<crate::master::Flow, SlaveError> {
+            self.0.observe(time, slaves, &crate::master::Exchange::empty())
+        }
+    }
+
+    /// The probe takes the 12 joint states and 6 torques from the exchange buffers; a probe
+    /// that reads them from the slaves instead sees the same values, so the score is the same
+    /// bit for bit.
+    #[test]
+    fn probe_takes_exchanged_values_and_scores_identically() {
+        let mut evaluator = walking_evaluator(0.5);
+        let params = default_controller_parameters();
+        let mut direct = WithoutExchange(evaluator.probe().clone());
+        direct.0.clear();
+        let outcome = evaluator.run_with(&params, &mut direct).expect("run");
+        assert_eq!(evaluator.probe().exchanged_count(), 18);
+        assert_eq!(direct.0.exchanged_count(), 0);
+        assert!(outcome.metrics.torque_active > 0.0 && outcome.metrics.time > 0.0);
+        assert_eq!(direct.0.metrics(), outcome.metrics);
+        assert_eq!(direct.0.stop_reason(), evaluator.probe().stop_reason());
+        assert_eq!(direct.0.last_sample(), evaluator.probe().last_sample());
+    }
+
     #[test]
     fn exchange_plan_reads_body_then_controller() {
         let description = SystemDescription::default_walking(std::path::Path::new("unused"));

@@ -249,25 +249,28 @@ pub fn fitness_curves(path: &Path, iterations: &[f64], curves: &[(String, Vec<f6
     draw_figure(path, "fitness over iterations", rows, columns, &panels)
 }
 
-/// Winter's normative right-leg gait cycle, repeated at the simulated gait period and
-/// aligned on the simulated right heel strike.
-pub struct NormativeOverlay {
-    /// Gait cycle fraction in [0, 1] and hip, knee, ankle angles (rad, our conventions).
+/// Winter's normative gait cycle (right leg, one stride from heel strike), in this model's
+/// conventions: hip flexion +, knee negative in flexion, ankle dorsiflexion + (rad).
+#[derive(Debug, Clone, PartialEq)]
+pub struct NormativeCycle {
+    /// Gait cycle fraction in [0, 1] of each sample.
     cycle: Vec<f64>,
+    /// Hip, knee, ankle angles (rad) at each sample.
     angles: [Vec<f64>; 3],
-    /// Gait period of the simulation (s).
-    pub period: f64,
-    /// Time of a right heel strike (s): cycle fraction 0.
-    pub heel_strike: f64,
 }
 
-impl NormativeOverlay {
-    /// Reads `winter2009_gait_cycle.csv` (hip flexion, knee flexion, ankle dorsiflexion, in
-    /// degrees, over one stride from heel strike). Knee flexion is positive there and
-    /// negative in our model, so it is negated.
-    pub fn load(data_dir: &Path, period: f64, heel_strike: f64) -> Result<Self, Error> {
+impl NormativeCycle {
+    /// Reads `<data_dir>/winter2009_gait_cycle.csv`.
+    pub fn load(data_dir: &Path) -> Result<Self, Error> {
         let path = data_dir.join("winter2009_gait_cycle.csv");
         let text = std::fs::read_to_string(&path).map_err(|e| Error::io(format!("reading {}", path.display()), e))?;
+        Self::parse(&text, &path.display().to_string())
+    }
+
+    /// Parses `gait_cycle_pct,hip_flex_deg,knee_flex_deg,ankle_dorsi_deg` rows (degrees;
+    /// `#` lines and the header skipped). Knee flexion is positive there and negative in our
+    /// model, so it is negated. `source` names the text in errors.
+    pub fn parse(text: &str, source: &str) -> Result<Self, Error> {
         let mut cycle = Vec::new();
         let mut angles: [Vec<f64>; 3] = Default::default();
         for (number, line) in text.lines().enumerate() {
@@ -276,22 +279,54 @@ impl NormativeOverlay {
                 continue;
             }
             let fields: Result<Vec<f64>, _> = line.split(',').map(|f| f.trim().parse::<f64>()).collect();
-            let fields = fields.ok().filter(|f| f.len() == 4).ok_or_else(|| Error::Usage(format!(
-                "{} line {}: expected 4 numbers (cycle %, hip, knee, ankle in degrees)",
-                path.display(),
-                number + 1
-            )))?;
+            let fields = fields.ok().filter(|f| f.len() == 4).ok_or_else(|| {
+                Error::Usage(format!(
+                    "{source} line {}: expected 4 numbers (cycle %, hip, knee, ankle in degrees)",
+                    number + 1
+                ))
+            })?;
             cycle.push(fields[0] / 100.0);
             angles[0].push(fields[1].to_radians());
             angles[1].push(-fields[2].to_radians());
             angles[2].push(fields[3].to_radians());
         }
         if cycle.len() < 2 {
-            return Err(Error::Usage(format!("{}: fewer than two rows", path.display())));
+            return Err(Error::Usage(format!("{source}: fewer than two rows")));
         }
+        Ok(NormativeCycle { cycle, angles })
+    }
+
+    /// From samples: cycle fractions (increasing, in [0, 1]) and hip, knee, ankle angles (rad).
+    pub fn from_samples(cycle: Vec<f64>, angles: [Vec<f64>; 3]) -> Self {
+        NormativeCycle { cycle, angles }
+    }
+
+    /// Cycle fraction (0 = heel strike, 1 = next heel strike) of each sample.
+    pub fn cycle_fractions(&self) -> &[f64] {
+        &self.cycle
+    }
+
+    /// Angles (rad) of joint type `joint` (0 hip, 1 knee, 2 ankle) at the samples.
+    pub fn angles(&self, joint: usize) -> &[f64] {
+        &self.angles[joint]
+    }
+}
+
+/// Winter's normative right-leg gait cycle, repeated at the simulated gait period and
+/// aligned on the simulated right heel strike.
+pub struct NormativeOverlay {
+    pub cycle: NormativeCycle,
+    /// Gait period of the simulation (s).
+    pub period: f64,
+    /// Time of a right heel strike (s): cycle fraction 0.
+    pub heel_strike: f64,
+}
+
+impl NormativeOverlay {
+    /// Reads `winter2009_gait_cycle.csv` from `data_dir` (see [`NormativeCycle::load`]).
+    pub fn load(data_dir: &Path, period: f64, heel_strike: f64) -> Result<Self, Error> {
         Ok(NormativeOverlay {
-            cycle,
-            angles,
+            cycle: NormativeCycle::load(data_dir)?,
             period,
             heel_strike,
         })
@@ -303,7 +338,7 @@ impl NormativeOverlay {
             .iter()
             .map(|&t| {
                 let fraction = ((t - self.heel_strike) / self.period).rem_euclid(1.0);
-                interpolate(&self.cycle, &self.angles[joint], fraction)
+                interpolate(&self.cycle.cycle, &self.cycle.angles[joint], fraction)
             })
             .collect()
     }
@@ -365,10 +400,12 @@ pub fn poses(recorder: &Recorder, interval: f64) -> Result<Vec<Pose>, Error> {
         let back = q[fmu_body::dof::BACK];
         let head = (hip.0 - trunk_length * back.sin(), hip.1 + trunk_length * back.cos());
         let legs = std::array::from_fn(|leg| {
-            let l = &kin.legs[leg];
+            // `LegKinematics::knee` is the hip → knee vector, not a position.
+            let knee = kin.pelvis + kin.legs[leg].knee;
+            let ankle = kin.ankle(leg);
             let heel = kin.contact_position(leg, 0);
             let toe = kin.contact_position(leg, 1);
-            [(l.knee.x, l.knee.y), (l.ankle.x, l.ankle.y), (heel.x, heel.y), (toe.x, toe.y)]
+            [(knee.x, knee.y), (ankle.x, ankle.y), (heel.x, heel.y), (toe.x, toe.y)]
         });
         poses.push(Pose { time: t, head, hip, legs });
     }
@@ -382,6 +419,25 @@ fn pose_segments(pose: &Pose) -> Vec<(usize, Vec<(f64, f64)>)> {
         segments.push((leg, vec![pose.hip, knee, ankle, heel, toe, ankle]));
     }
     segments
+}
+
+/// `poses` with pose `i` moved forward by `i · spread` (m): snapshots that would overlap
+/// at walking speed drawn side by side, each over its own stretch of ground.
+pub fn spread_poses(poses: &[Pose], spread: f64) -> Vec<Pose> {
+    poses
+        .iter()
+        .enumerate()
+        .map(|(i, pose)| {
+            let dx = i as f64 * spread;
+            let shift = |p: (f64, f64)| (p.0 + dx, p.1);
+            Pose {
+                time: pose.time,
+                head: shift(pose.head),
+                hip: shift(pose.hip),
+                legs: pose.legs.map(|leg| leg.map(shift)),
+            }
+        })
+        .collect()
 }
 
 /// Stick-figure snapshots (report Fig 8) side by side along the walking direction.

@@ -11,7 +11,7 @@ use std::io::Write;
 use std::path::Path;
 
 use crate::error::SlaveError;
-use crate::master::{Flow, Observer};
+use crate::master::{Exchange, Flow, Observer};
 use crate::slave::Slave;
 use crate::system::{Endpoint, ResolvedSystem};
 
@@ -140,7 +140,7 @@ fn quote(name: &str) -> String {
 }
 
 impl Observer for Recorder {
-    fn observe(&mut self, time: f64, slaves: &mut [Box<dyn Slave>]) -> Result<Flow, SlaveError> {
+    fn observe(&mut self, time: f64, slaves: &mut [Box<dyn Slave>], _exchange: &Exchange<'_>) -> Result<Flow, SlaveError> {
         for (fmu, refs, first) in &self.groups {
             let slice = &mut self.buffer[*first..*first + refs.len()];
             slaves[*fmu].get_real(refs, slice)?;

@@ -7,7 +7,7 @@
 
 use crate::error::{ImportError, SlaveError, SystemError};
 use crate::fmu::FmiSlave;
-use crate::master::{Flow, Master, NoObserver, Observer, RunEnd};
+use crate::master::{Exchange, ExchangeSlot, Flow, Master, NoObserver, Observer, RunEnd};
 use crate::scoring::{Fitness, MetricsAccumulator, RunMetrics, StopReason, StopRules, WalkingSample, JOINTS};
 use crate::slave::{Slave, StartValue, Value};
 use crate::system::{ResolvedSystem, WalkingRoles};
@@ -21,18 +21,48 @@ pub fn load_fmi_slaves(system: &ResolvedSystem) -> Result<Vec<Box<dyn Slave>>, I
     Ok(slaves)
 }
 
+/// Number of values the probe reads per communication point: 6 angles, 6 velocities,
+/// `com.y`, `pelvis.x`, 6 torques (in this order in [`WalkingProbe`]'s buffer).
+const PROBE_VALUES: usize = 20;
+const COM_Y: usize = 12;
+const PELVIS_X: usize = 13;
+const TORQUES: usize = 14;
+
+/// Values the probe reads from one slave itself (those the exchange does not carry).
+#[derive(Debug, Clone)]
+struct DirectRead {
+    fmu: usize,
+    refs: Vec<u32>,
+    /// Where each value goes in the probe's buffer.
+    targets: Vec<usize>,
+    buffer: Vec<f64>,
+}
+
+/// Where each of the probe's values comes from, bound to an exchange plan at the first
+/// communication point of a run.
+#[derive(Debug, Clone)]
+struct ProbeSources {
+    /// (buffer index, slot) of the values the exchange has already read.
+    exchanged: Vec<(usize, ExchangeSlot)>,
+    /// The rest, read with one `fmi2GetReal` per slave.
+    direct: Vec<DirectRead>,
+}
+
 /// Reads what the stop rules and the score need at each communication point, applies the
 /// stop rules and accumulates the metrics.
+///
+/// The joint angles and velocities (body → controller) and the torques (controller → body)
+/// are connections of the walking system, so the probe takes them from the exchange buffers
+/// ([`Exchange`]) instead of asking the slaves again: only `com.y` and `pelvis.x` cost an FMI
+/// call. The values are the same either way (read at the same point, with the same inputs
+/// set), so the scores do not change; a system that does not connect some of them still
+/// works, the probe reading those itself.
 #[derive(Debug, Clone)]
 pub struct WalkingProbe {
-    body: usize,
-    controller: usize,
-    /// Body value references: 6 angles, 6 velocities, com.y, pelvis.x.
-    body_refs: Vec<u32>,
-    /// Controller value references: 6 torques.
-    torque_refs: Vec<u32>,
-    body_values: Vec<f64>,
-    torque_values: Vec<f64>,
+    /// (slave index, value reference) of each value, in buffer order.
+    sources: [(usize, u32); PROBE_VALUES],
+    bound: Option<ProbeSources>,
+    values: [f64; PROBE_VALUES],
     pub rules: StopRules,
     accumulator: MetricsAccumulator,
     stop: Option<StopReason>,
@@ -42,36 +72,35 @@ impl WalkingProbe {
     /// Finds the body's `<joint>.angle`, `<joint>.velocity`, `com.y`, `pelvis.x` and the
     /// controller's `<joint>.torque` outputs.
     pub fn new(system: &ResolvedSystem, roles: WalkingRoles) -> Result<Self, SystemError> {
-        let find = |fmu: usize, name: &str| -> Result<u32, SystemError> {
+        let find = |fmu: usize, name: &str| -> Result<(usize, u32), SystemError> {
             let interface = &system.fmus[fmu].interface;
             interface
                 .variable(name)
-                .map(|v| v.value_reference)
+                .map(|v| (fmu, v.value_reference))
                 .ok_or_else(|| SystemError::UnknownVariable {
                     instance: system.fmus[fmu].name.clone(),
                     variable: name.to_owned(),
                     context: "[walking] stop rules and fitness".into(),
                 })
         };
-        let mut body_refs = Vec::with_capacity(14);
+        let mut sources = Vec::with_capacity(PROBE_VALUES);
         for suffix in ["angle", "velocity"] {
             for joint in JOINTS {
-                body_refs.push(find(roles.body, &format!("{joint}.{suffix}"))?);
+                sources.push(find(roles.body, &format!("{joint}.{suffix}"))?);
             }
         }
-        body_refs.push(find(roles.body, "com.y")?);
-        body_refs.push(find(roles.body, "pelvis.x")?);
-        let mut torque_refs = Vec::with_capacity(6);
+        sources.push(find(roles.body, "com.y")?);
+        sources.push(find(roles.body, "pelvis.x")?);
         for joint in JOINTS {
-            torque_refs.push(find(roles.controller, &format!("{joint}.torque"))?);
+            sources.push(find(roles.controller, &format!("{joint}.torque"))?);
         }
+        let sources: [(usize, u32); PROBE_VALUES] = sources
+            .try_into()
+            .map_err(|_| SystemError::Invalid("walking probe: wrong number of monitored variables".into()))?;
         Ok(WalkingProbe {
-            body: roles.body,
-            controller: roles.controller,
-            body_values: vec![0.0; body_refs.len()],
-            torque_values: vec![0.0; torque_refs.len()],
-            body_refs,
-            torque_refs,
+            sources,
+            bound: None,
+            values: [0.0; PROBE_VALUES],
             rules: StopRules::default(),
             accumulator: MetricsAccumulator::new(),
             stop: None,
@@ -82,6 +111,8 @@ impl WalkingProbe {
     pub fn clear(&mut self) {
         self.accumulator = MetricsAccumulator::new();
         self.stop = None;
+        // The next run may come from another master: bind to its exchange plan again.
+        self.bound = None;
     }
 
     pub fn metrics(&self) -> RunMetrics {
@@ -97,21 +128,68 @@ impl WalkingProbe {
     pub fn last_sample(&self) -> &WalkingSample {
         self.accumulator.last_sample()
     }
+
+    /// How many of the monitored values come from the exchange buffers (after the first
+    /// communication point of a run; 0 before).
+    pub fn exchanged_count(&self) -> usize {
+        self.bound.as_ref().map_or(0, |b| b.exchanged.len())
+    }
+
+}
+
+/// Finds each of `sources` (slave, value reference) in the exchange, or plans to read it.
+fn bind(sources: &[(usize, u32)], exchange: &Exchange<'_>) -> ProbeSources {
+    let mut exchanged = Vec::new();
+    let mut direct: Vec<DirectRead> = Vec::new();
+    for (index, &(fmu, value_reference)) in sources.iter().enumerate() {
+        match exchange.locate(fmu, value_reference) {
+            Some(slot) => exchanged.push((index, slot)),
+            None => {
+                let read = match direct.iter_mut().position(|d| d.fmu == fmu) {
+                    Some(i) => &mut direct[i],
+                    None => {
+                        direct.push(DirectRead {
+                            fmu,
+                            refs: Vec::new(),
+                            targets: Vec::new(),
+                            buffer: Vec::new(),
+                        });
+                        let last = direct.len() - 1;
+                        &mut direct[last]
+                    }
+                };
+                read.refs.push(value_reference);
+                read.targets.push(index);
+                read.buffer.push(0.0);
+            }
+        }
+    }
+    ProbeSources { exchanged, direct }
 }
 
 impl Observer for WalkingProbe {
-    fn observe(&mut self, time: f64, slaves: &mut [Box<dyn Slave>]) -> Result<Flow, SlaveError> {
-        slaves[self.body].get_real(&self.body_refs, &mut self.body_values)?;
-        slaves[self.controller].get_real(&self.torque_refs, &mut self.torque_values)?;
+    fn observe(&mut self, time: f64, slaves: &mut [Box<dyn Slave>], exchange: &Exchange<'_>) -> Result<Flow, SlaveError> {
+        let bound = self.bound.get_or_insert_with(|| bind(&self.sources, exchange));
+        for read in &mut bound.direct {
+            slaves[read.fmu].get_real(&read.refs, &mut read.buffer)?;
+            for (&target, &value) in read.targets.iter().zip(&read.buffer) {
+                self.values[target] = value;
+            }
+        }
+        for &(target, slot) in &bound.exchanged {
+            // The slot was located on this plan; a plan without it would be a bug of ours.
+            self.values[target] = exchange.get(slot).unwrap_or(f64::NAN);
+        }
+        let v = &self.values;
         let mut sample = WalkingSample {
             time,
-            com_y: self.body_values[12],
-            pelvis_x: self.body_values[13],
+            com_y: v[COM_Y],
+            pelvis_x: v[PELVIS_X],
             ..WalkingSample::default()
         };
-        sample.angles.copy_from_slice(&self.body_values[0..6]);
-        sample.velocities.copy_from_slice(&self.body_values[6..12]);
-        sample.torques.copy_from_slice(&self.torque_values);
+        sample.angles.copy_from_slice(&v[0..6]);
+        sample.velocities.copy_from_slice(&v[6..12]);
+        sample.torques.copy_from_slice(&v[TORQUES..TORQUES + 6]);
         match self.rules.check(&sample) {
             None => {
                 self.accumulator.add(&sample);

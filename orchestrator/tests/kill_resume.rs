@@ -1,0 +1,77 @@
+//! `orchestrator optimize --in-process` killed with SIGKILL in the middle of a run, then
+//! resumed with `--resume`, ends exactly like an uninterrupted run: the same history.csv,
+//! best.json (including the best gait's summary) and best parameters, bit for bit.
+#![cfg(unix)]
+
+use std::fs;
+use std::path::Path;
+use std::process::{Child, Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+const EXE: &str = env!("CARGO_BIN_EXE_orchestrator");
+const ITERATIONS: u64 = 16;
+
+fn optimize(run_dir: &Path) -> Command {
+    let mut command = Command::new(EXE);
+    command
+        .args(["optimize", "--in-process", "--quiet", "--particles", "4", "--stop-time", "1.5", "--seed", "11"])
+        .args(["--threads", "2", "--iterations", &ITERATIONS.to_string(), "--run-dir"])
+        .arg(run_dir);
+    command
+}
+
+fn check(output: Output) {
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+}
+
+/// Completed iterations in the checkpoint, `None` while there is none (the file is replaced
+/// atomically, so it is never seen half-written).
+fn checkpoint_iteration(dir: &Path) -> Option<u64> {
+    let text = fs::read_to_string(dir.join("checkpoint.json")).ok()?;
+    let value: serde_json::Value = serde_json::from_str(&text).ok()?;
+    value["state"]["iteration"].as_u64()
+}
+
+/// Starts a run and returns it once its first iteration is checkpointed.
+fn start_and_wait_for_first_checkpoint(dir: &Path) -> Child {
+    let mut child = optimize(dir).stdout(Stdio::null()).stderr(Stdio::null()).spawn().expect("start orchestrator");
+    let deadline = Instant::now() + Duration::from_secs(120);
+    loop {
+        assert!(child.try_wait().expect("poll").is_none(), "the run finished before it could be killed");
+        assert!(Instant::now() < deadline, "the run made no progress");
+        if checkpoint_iteration(dir).is_some_and(|done| done >= 1) {
+            return child;
+        }
+        std::thread::sleep(Duration::from_millis(2));
+    }
+}
+
+#[test]
+fn sigkill_mid_run_then_resume_equals_an_uninterrupted_run() {
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let whole = tmp.path().join("whole");
+    let killed = tmp.path().join("killed");
+    check(optimize(&whole).output().expect("run"));
+
+    let mut child = start_and_wait_for_first_checkpoint(&killed);
+    child.kill().expect("SIGKILL"); // no chance to clean up
+    child.wait().expect("reap");
+    let at = checkpoint_iteration(&killed).expect("a checkpoint");
+    assert!(at < ITERATIONS, "killed after the last iteration ({at})");
+    assert!(!killed.join("best").exists(), "the killed run must not have finished");
+
+    let resumed = Command::new(EXE)
+        .args(["optimize", "--quiet", "--threads", "1", "--resume"])
+        .arg(&killed)
+        .output()
+        .expect("resume");
+    check(resumed);
+
+    for file in ["history.csv", "best.json", "best/params.json", "best/summary.json"] {
+        let read = |dir: &Path| fs::read(dir.join(file)).unwrap_or_else(|e| panic!("{file}: {e}"));
+        assert!(read(&whole) == read(&killed), "{file} differs after kill and resume (killed at iteration {at})");
+    }
+    let best: serde_json::Value =
+        serde_json::from_slice(&fs::read(whole.join("best.json")).expect("best.json")).expect("json");
+    assert!(best["summary"]["time_s"].as_f64().is_some_and(|t| t > 0.0), "best.json has the gait summary: {best}");
+}
