@@ -146,7 +146,7 @@ fn a_loaded_foot_stands_still() {
         }
     }
     eprintln!("standing: feet drift {drift:.2e} m over 2 s, sink {deepest:.4} m");
-    assert!(drift < 1e-3, "feet drifted {drift} m over 2 s");
+    assert!(drift < 2e-4, "feet drifted {drift} m over 2 s (measured 9.4e-5)");
     assert!(deepest < 0.02, "sank {deepest} m");
 }
 

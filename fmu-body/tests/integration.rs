@@ -141,7 +141,7 @@ fn default_solver_meets_the_swing_accuracy_target() {
     let defaults = BodyParams::default().solver;
     let reference = swing_angles(Method::Rk4, 1e-4);
     // The reference itself is converged: halving its step changes nothing visible.
-    let finer = swing_angles(Method::Rk4, 2e-4);
+    let finer = swing_angles(Method::Rk4, 5e-5);
     assert!(max_difference(&reference, &finer) < 1e-9);
     let error = max_difference(&swing_angles(defaults.method, defaults.step), &reference);
     eprintln!(
@@ -149,6 +149,9 @@ fn default_solver_meets_the_swing_accuracy_target() {
         defaults.method, defaults.step
     );
     assert!(error < 1e-3, "default solver error {error} rad");
+    // Measured 1.55e-5 rad (Heun at 1 ms): a regression of ten times would still pass the
+    // SPEC target, so hold the margin the README quotes.
+    assert!(error < 1e-4, "default solver error {error} rad (was 1.55e-5)");
     // Semi-implicit Euler at 1 ms does not meet it: the default is not chosen by accident.
     let euler = max_difference(&swing_angles(Method::SemiImplicitEuler, 1e-3), &reference);
     assert!(euler > 1e-3, "semi-implicit Euler error {euler}");

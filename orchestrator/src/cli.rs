@@ -99,9 +99,10 @@ pub struct OptimizeArgs {
     /// Update rule: the report's Eq. 8-9 (`seed`) or SPSO-2011.
     #[arg(long = "pso", value_enum, default_value = "spso2011")]
     pub variant: PsoVariant,
-    /// Run directory (must not hold a run yet).
-    #[arg(long, default_value = "runs/optimize")]
-    pub run_dir: PathBuf,
+    /// Run directory (must not hold a run yet); default `runs/run-<unix seconds>`, a new one
+    /// each time so a second run never collides with the first.
+    #[arg(long)]
+    pub run_dir: Option<PathBuf>,
     /// Continue the interrupted run in this directory (other options are read from it).
     #[arg(long)]
     pub resume: Option<PathBuf>,
@@ -158,7 +159,8 @@ pub fn run_optimize(args: OptimizeArgs) -> Result<(), Error> {
                 step: args.step,
                 stop_time: args.stop_time,
             };
-            let dir = pso::RunDir::create(&args.run_dir).map_err(pso_error)?;
+            let run_dir = args.run_dir.clone().unwrap_or_else(default_run_dir);
+            let dir = pso::RunDir::create(&run_dir).map_err(pso_error)?;
             (WalkingObjective::new(settings)?, dir, false)
         }
     };
@@ -676,4 +678,12 @@ fn add_summary_to_best_json(run_path: &std::path::Path, summary: &BestSummary) -
     let text = serde_json::to_string_pretty(&best).map_err(|e| Error::Optimize(e.to_string()))?;
     std::fs::write(&tmp, text).map_err(|e| Error::io(format!("writing {}", tmp.display()), e))?;
     std::fs::rename(&tmp, &path).map_err(|e| Error::io(format!("replacing {}", path.display()), e))
+}
+
+/// `runs/run-<unix seconds>` under the current directory: unique per start, sorted by time.
+fn default_run_dir() -> PathBuf {
+    let seconds = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |elapsed| elapsed.as_secs());
+    PathBuf::from("runs").join(format!("run-{seconds}"))
 }

@@ -141,9 +141,14 @@ pub fn pearson(a: &[f64], b: &[f64]) -> f64 {
     sab / (saa * sbb).sqrt()
 }
 
-/// Linear interpolation of (`xs`, `ys`) at `x` (`xs` increasing; clamped at the ends).
-fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> f64 {
-    let i = xs.partition_point(|&v| v <= x).clamp(1, xs.len() - 1);
+/// Linear interpolation of (`xs`, `ys`) at `x` (`xs` increasing; clamped at the ends; NaN for
+/// an empty series, the one value for a single sample).
+pub(crate) fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> f64 {
+    let n = xs.len().min(ys.len());
+    if n < 2 {
+        return ys.first().copied().unwrap_or(f64::NAN);
+    }
+    let i = xs[..n].partition_point(|&v| v <= x).clamp(1, n - 1);
     let (x0, x1, y0, y1) = (xs[i - 1], xs[i], ys[i - 1], ys[i]);
     if x1 > x0 {
         y0 + (y1 - y0) * ((x - x0) / (x1 - x0)).clamp(0.0, 1.0)

@@ -338,19 +338,9 @@ impl NormativeOverlay {
             .iter()
             .map(|&t| {
                 let fraction = ((t - self.heel_strike) / self.period).rem_euclid(1.0);
-                interpolate(&self.cycle.cycle, &self.cycle.angles[joint], fraction)
+                crate::gait::interpolate(&self.cycle.cycle, &self.cycle.angles[joint], fraction)
             })
             .collect()
-    }
-}
-
-fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> f64 {
-    let i = xs.partition_point(|&v| v <= x).clamp(1, xs.len() - 1);
-    let (x0, x1, y0, y1) = (xs[i - 1], xs[i], ys[i - 1], ys[i]);
-    if x1 > x0 {
-        y0 + (y1 - y0) * ((x - x0) / (x1 - x0)).clamp(0.0, 1.0)
-    } else {
-        y0
     }
 }
 

@@ -87,7 +87,10 @@ fn coupled_walk_converges_as_the_step_shrinks() {
     eprintln!("max joint-angle error vs h = 0.25 ms: {errors:?}; observed orders {order_coarse:.2}, {order_fine:.2}");
     assert!(errors[0] > errors[1] && errors[1] > errors[2], "errors must shrink with h: {errors:?}");
     assert!(errors[2] < 0.05, "h = 1 ms is within 0.05 rad of the reference: {errors:?}");
-    assert!(order_fine > 0.5, "observed order {order_fine:.2} (expected about 1)");
+    // zero-order hold: first order (measured 1.07 and 1.21)
+    for order in [order_coarse, order_fine] {
+        assert!((0.8..1.6).contains(&order), "observed orders {order_coarse:.2}, {order_fine:.2} (expected about 1)");
+    }
 }
 
 /// The FMI path and the in-process path run the same scheme over the same cores: they agree.
