@@ -267,33 +267,18 @@ impl NormativeCycle {
         Self::parse(&text, &path.display().to_string())
     }
 
-    /// Parses `gait_cycle_pct,hip_flex_deg,knee_flex_deg,ankle_dorsi_deg` rows (degrees;
-    /// `#` lines and the header skipped). Knee flexion is positive there and negative in our
-    /// model, so it is negated. `source` names the text in errors.
+    /// Parses `gait_cycle_pct,hip_flex_deg,knee_flex_deg,ankle_dorsi_deg` rows with the
+    /// controller's parser (one reading of the file's conventions: knee flexion negated into
+    /// our knee angle, degrees to radians, non-finite values refused). `source` names the text
+    /// in errors.
     pub fn parse(text: &str, source: &str) -> Result<Self, Error> {
-        let mut cycle = Vec::new();
-        let mut angles: [Vec<f64>; 3] = Default::default();
-        for (number, line) in text.lines().enumerate() {
-            let line = line.trim();
-            if line.is_empty() || line.starts_with('#') || line.starts_with("gait_cycle_pct") {
-                continue;
-            }
-            let fields: Result<Vec<f64>, _> = line.split(',').map(|f| f.trim().parse::<f64>()).collect();
-            let fields = fields.ok().filter(|f| f.len() == 4).ok_or_else(|| {
-                Error::Usage(format!(
-                    "{source} line {}: expected 4 numbers (cycle %, hip, knee, ankle in degrees)",
-                    number + 1
-                ))
-            })?;
-            cycle.push(fields[0] / 100.0);
-            angles[0].push(fields[1].to_radians());
-            angles[1].push(-fields[2].to_radians());
-            angles[2].push(fields[3].to_radians());
-        }
-        if cycle.len() < 2 {
+        let gait = fmu_controller::normative::NormativeGait::parse_csv(text)
+            .map_err(|e| Error::Usage(format!("{source}: {e}")))?;
+        if gait.cycle_percent.len() < 2 {
             return Err(Error::Usage(format!("{source}: fewer than two rows")));
         }
-        Ok(NormativeCycle { cycle, angles })
+        let cycle = gait.cycle_percent.iter().map(|percent| percent / 100.0).collect();
+        Ok(NormativeCycle { cycle, angles: gait.angles })
     }
 
     /// From samples: cycle fractions (increasing, in [0, 1]) and hip, knee, ankle angles (rad).
