@@ -9,7 +9,7 @@
 //! Only the variables the master, the scenarios and the optimiser use are exposed (a subset
 //! of the FMUs' interfaces). "Value references" are indices into the adapter's own table.
 
-use fmu_body::{dof, Body, BodyModel, BodyParams, Outputs, NJ, NQ};
+use fmu_body::{dof, Body, BodyModel, BodyParams, OutputGroup, Outputs, NJ, NQ};
 use fmu_controller::params::{self as controller_params, ControllerParams, Joint};
 use fmu_controller::{Controller, ControllerConfig, JOINT_COUNT};
 
@@ -65,6 +65,33 @@ enum BodyVar {
     StopsEnabled,
 }
 
+impl BodyVar {
+    /// The derived-output group this variable needs computed (None: read from the state or
+    /// the parameters directly).
+    fn group(self) -> Option<OutputGroup> {
+        match self {
+            BodyVar::PassiveTorque(_)
+            | BodyVar::ComX
+            | BodyVar::ComY
+            | BodyVar::Grf(..)
+            | BodyVar::Heel(..)
+            | BodyVar::Toe(..) => Some(OutputGroup::Motion),
+            BodyVar::KineticEnergy | BodyVar::PotentialEnergy => Some(OutputGroup::Energy),
+            _ => None,
+        }
+    }
+}
+
+/// Which parts of [`BodyCore`]'s cached outputs belong to the present state: as the FMU
+/// wrapper does, a get computes only the groups it reads (the master reads joint states,
+/// `com.y` and `pelvis.x` every step, never the energies).
+#[derive(Debug, Clone, Copy, Default)]
+struct OutputsFresh {
+    state: bool,
+    motion: bool,
+    energy: bool,
+}
+
 /// The body core as a slave. Defaults: [`fmu_body::scenario::swing`], as the FMU's.
 pub struct BodyCore {
     name: String,
@@ -79,7 +106,7 @@ pub struct BodyCore {
     torque: [f64; NJ],
     body: Option<Body>,
     outputs: Outputs,
-    outputs_current: bool,
+    fresh: OutputsFresh,
 }
 
 impl BodyCore {
@@ -141,7 +168,7 @@ impl BodyCore {
             torque: [0.0; NJ],
             body: None,
             outputs: Outputs::default(),
-            outputs_current: false,
+            fresh: OutputsFresh::default(),
         }
     }
 
@@ -192,7 +219,7 @@ impl Slave for BodyCore {
         self.qd0 = self.default_qd0;
         self.torque = [0.0; NJ];
         self.body = None;
-        self.outputs_current = false;
+        self.fresh = OutputsFresh::default();
         Ok(())
     }
 
@@ -219,7 +246,7 @@ impl Slave for BodyCore {
         let mut body = Body::new(model, start_time, self.q0, self.qd0);
         body.torque = self.torque;
         self.body = Some(body);
-        self.outputs_current = false;
+        self.fresh = OutputsFresh::default();
         Ok(())
     }
 
@@ -227,11 +254,10 @@ impl Slave for BodyCore {
         let Some(body) = self.body.as_mut() else {
             return Err(self.error("get", "not initialised"));
         };
-        if !self.outputs_current {
-            self.outputs = body.outputs();
-            self.outputs_current = true;
+        if !self.fresh.state {
+            body.state_outputs(&mut self.outputs);
+            self.fresh.state = true;
         }
-        let o = &self.outputs;
         for (&vr, out) in value_references.iter().zip(values.iter_mut()) {
             // Real value references are the first entries of the table (Booleans come last).
             let Some(&var) = self.table.get(vr as usize) else {
@@ -241,6 +267,17 @@ impl Slave for BodyCore {
                     status: format!("no Real variable with value reference {vr}"),
                 });
             };
+            if let Some(group) = var.group() {
+                let fresh = match group {
+                    OutputGroup::Motion => &mut self.fresh.motion,
+                    OutputGroup::Energy => &mut self.fresh.energy,
+                };
+                if !*fresh {
+                    body.derived_outputs(group, &mut self.outputs);
+                    *fresh = true;
+                }
+            }
+            let o = &self.outputs;
             *out = match var {
                 BodyVar::Angle(j) => o.angle[j],
                 BodyVar::Velocity(j) => o.velocity[j],
@@ -291,7 +328,7 @@ impl Slave for BodyCore {
         let Some(body) = self.body.as_mut() else {
             return Err(self.error("do_step", "not initialised"));
         };
-        self.outputs_current = false;
+        self.fresh = OutputsFresh::default();
         body.step(step).map_err(|e| SlaveError {
             instance: self.name.clone(),
             call: "do_step",
