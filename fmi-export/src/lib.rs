@@ -35,7 +35,7 @@ pub mod variables;
 
 pub use instance::{Instance, SlaveState};
 pub use model_description::{guid, model_description, try_model_description, validate_table, TableError};
-pub use variables::{Accessor, Causality, DefaultExperiment, FmiType, Initial, Variability, Variable};
+pub use variables::{Access, Accessor, Causality, DefaultExperiment, Field, FmiType, Initial, Variability, Variable};
 
 /// Why a model refused an initialisation or a step; the FMI layer logs the message and
 /// returns `fmi2Error` (or `fmi2Discard` for [`ModelError::Discard`]).

@@ -77,9 +77,9 @@ pub(crate) fn real_text(x: f64) -> String {
 
 fn read_start<M>(model: &mut M, variable: &Variable<M>) -> Start {
     match &variable.accessor {
-        Accessor::Real(f) => Start::Real(*f(model)),
-        Accessor::Integer(f) => Start::Integer(*f(model)),
-        Accessor::Boolean(f) => Start::Boolean(*f(model)),
+        Accessor::Real(f) => Start::Real(*f.get_mut(model)),
+        Accessor::Integer(f) => Start::Integer(*f.get_mut(model)),
+        Accessor::Boolean(f) => Start::Boolean(*f.get_mut(model)),
     }
 }
 

@@ -75,9 +75,9 @@ impl<M: FmuModel> NativeRun<M> {
             .find(|v| v.name == name)
             .ok_or_else(|| NativeError::UnknownVariable(name.to_string()))?;
         Ok(match &variable.accessor {
-            Accessor::Real(field) => *field(&mut self.model),
-            Accessor::Integer(field) => f64::from(*field(&mut self.model)),
-            Accessor::Boolean(field) => f64::from(u8::from(*field(&mut self.model))),
+            Accessor::Real(field) => *field.get_mut(&mut self.model),
+            Accessor::Integer(field) => f64::from(*field.get_mut(&mut self.model)),
+            Accessor::Boolean(field) => f64::from(u8::from(*field.get_mut(&mut self.model))),
         })
     }
 
@@ -100,14 +100,14 @@ fn set_by_name<M: FmuModel>(model: &mut M, name: &str, value: f64) -> Result<(),
         return Err(NativeError::NotFinite { name: name.to_string(), value });
     }
     match &variable.accessor {
-        Accessor::Real(field) => *field(model) = value,
+        Accessor::Real(field) => *field.get_mut(model) = value,
         Accessor::Integer(field) => {
             if value.fract() != 0.0 || value < f64::from(i32::MIN) || value > f64::from(i32::MAX) {
                 return Err(NativeError::BadArgument(format!("`{name}` is an Integer, got {value}")));
             }
-            *field(model) = value as i32
+            *field.get_mut(model) = value as i32
         }
-        Accessor::Boolean(field) => *field(model) = value != 0.0,
+        Accessor::Boolean(field) => *field.get_mut(model) = value != 0.0,
     }
     Ok(())
 }

@@ -40,12 +40,128 @@ pub struct DefaultExperiment {
     pub step_size: Option<f64>,
 }
 
-/// Reaches one value inside the model. Closures may capture (e.g. an index into an array
-/// of parameters), hence boxed.
+/// Where a value of type `T` lives inside the model `M`.
+///
+/// Most FMI variables are plain fields (an input, an output the model writes in its step, a
+/// parameter): [`Access::Field`], made by [`field!`](crate::field), is read and written by the
+/// layer directly at a fixed offset, with no call, which keeps `fmi2GetReal`/`fmi2SetReal` at
+/// a few instructions per value. A value that needs code to be reached (computed on demand,
+/// behind an `Option` or a `Vec`) is [`Access::Computed`]: a closure, which may capture.
+pub enum Access<M, T> {
+    Field(Field<M, T>),
+    Computed(Box<dyn Fn(&mut M) -> &mut T + Send + Sync>),
+}
+
+impl<M, T> Access<M, T> {
+    /// The value inside `model`.
+    #[inline(always)]
+    pub fn get_mut<'m>(&self, model: &'m mut M) -> &'m mut T {
+        match self {
+            Access::Field(field) => field.get_mut(model),
+            Access::Computed(f) => f(model),
+        }
+    }
+}
+
+/// A field of type `T` stored inline in `M` (no pointer between them), by its byte offset.
+/// Built only by [`field!`](crate::field), which takes the offset from `core::mem::offset_of!`
+/// (struct fields only: the compiler refuses a path through an enum, a `Box` or a `Vec`) and
+/// checks array indices against the array's length.
+pub struct Field<M, T> {
+    offset: usize,
+    _types: std::marker::PhantomData<fn(&M) -> &T>,
+}
+
+impl<M, T> Clone for Field<M, T> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<M, T> Copy for Field<M, T> {}
+
+impl<M, T> Field<M, T> {
+    /// The field at `offset`; `projection` only ties the types to the path it was taken from.
+    ///
+    /// # Safety
+    /// `offset` must be where a `T` lies inside every `M`: the `offset_of!` of a struct-field
+    /// path of type `T` (what [`field!`](crate::field) passes).
+    #[doc(hidden)]
+    pub const unsafe fn from_offset(offset: usize, _projection: fn(&M) -> &T) -> Self {
+        Field { offset, _types: std::marker::PhantomData }
+    }
+
+    /// Element `index` of the array field at `offset`.
+    ///
+    /// # Safety
+    /// `offset` must be where a `[T; N]` lies inside every `M` (see [`Field::from_offset`]).
+    ///
+    /// # Panics
+    /// If `index >= N`, when the variable table is built (a programming error of the model).
+    #[doc(hidden)]
+    pub unsafe fn from_array_offset<const N: usize>(offset: usize, index: usize, _projection: fn(&M) -> &[T; N]) -> Self {
+        assert!(index < N, "field!: index {index} out of bounds for an array of {N}");
+        Field { offset: offset + index * std::mem::size_of::<T>(), _types: std::marker::PhantomData }
+    }
+
+    /// Byte offset inside `M`.
+    pub fn offset(&self) -> usize {
+        self.offset
+    }
+
+    /// The field inside `model`.
+    #[inline(always)]
+    pub fn get_mut<'m>(&self, model: &'m mut M) -> &'m mut T {
+        // SAFETY: by construction (`field!`), a `T` lies at `offset` inside every `M`, properly
+        // aligned (it is a field), and it is borrowed exactly as long as `model`.
+        unsafe { &mut *(model as *mut M).cast::<u8>().add(self.offset).cast::<T>() }
+    }
+
+    /// The field inside `model`, read-only.
+    #[inline(always)]
+    pub fn get<'m>(&self, model: &'m M) -> &'m T {
+        // SAFETY: as in `get_mut`.
+        unsafe { &*(model as *const M).cast::<u8>().add(self.offset).cast::<T>() }
+    }
+}
+
+/// A [`Field`] of a model: `field!(Model, a.b)` or an array element `field!(Model, a.b[i])`.
+///
+/// ```
+/// struct Inner { torque: [f64; 6] }
+/// struct Model { gain: f64, inner: Inner }
+/// let gain = fmi_export::field!(Model, gain);
+/// let hip = fmi_export::field!(Model, inner.torque[2]);
+/// let mut m = Model { gain: 1.5, inner: Inner { torque: [0.0; 6] } };
+/// *hip.get_mut(&mut m) = 4.0;
+/// assert_eq!((*gain.get(&m), m.inner.torque[2]), (1.5, 4.0));
+/// ```
+#[macro_export]
+macro_rules! field {
+    ($model:ty, $($path:ident).+ [$index:expr]) => {
+        // SAFETY: the offset of the array field the projection names (offset_of! accepts only
+        // struct fields, so the array lies inline in the model).
+        unsafe {
+            $crate::variables::Field::from_array_offset(
+                ::core::mem::offset_of!($model, $($path).+),
+                $index,
+                |m: &$model| &m.$($path).+,
+            )
+        }
+    };
+    ($model:ty, $($path:ident).+) => {
+        // SAFETY: the offset of the struct field the projection names.
+        unsafe {
+            $crate::variables::Field::from_offset(::core::mem::offset_of!($model, $($path).+), |m: &$model| &m.$($path).+)
+        }
+    };
+}
+
+/// Reaches one value inside the model, by FMI base type.
 pub enum Accessor<M> {
-    Real(Box<dyn Fn(&mut M) -> &mut f64 + Send + Sync>),
-    Integer(Box<dyn Fn(&mut M) -> &mut i32 + Send + Sync>),
-    Boolean(Box<dyn Fn(&mut M) -> &mut bool + Send + Sync>),
+    Real(Access<M, f64>),
+    Integer(Access<M, i32>),
+    Boolean(Access<M, bool>),
 }
 
 /// One row of the variable table.
@@ -81,14 +197,20 @@ impl<M> Variable<M> {
         }
     }
 
-    /// A Real variable reached through `field`.
+    /// A Real variable that is a plain field of the model ([`field!`](crate::field)): the
+    /// layer reads and writes it directly, the fastest access.
+    pub fn real_field(name: impl Into<String>, causality: Causality, variability: Variability, field: Field<M, f64>) -> Self {
+        Self::with(name, causality, variability, Accessor::Real(Access::Field(field)))
+    }
+
+    /// A Real variable reached through the closure `field`.
     pub fn real(
         name: impl Into<String>,
         causality: Causality,
         variability: Variability,
         field: impl Fn(&mut M) -> &mut f64 + Send + Sync + 'static,
     ) -> Self {
-        Self::with(name, causality, variability, Accessor::Real(Box::new(field)))
+        Self::with(name, causality, variability, Accessor::Real(Access::Computed(Box::new(field))))
     }
 
     /// An Integer variable reached through `field`.
@@ -98,7 +220,7 @@ impl<M> Variable<M> {
         variability: Variability,
         field: impl Fn(&mut M) -> &mut i32 + Send + Sync + 'static,
     ) -> Self {
-        Self::with(name, causality, variability, Accessor::Integer(Box::new(field)))
+        Self::with(name, causality, variability, Accessor::Integer(Access::Computed(Box::new(field))))
     }
 
     /// A Boolean variable reached through `field`.
@@ -108,7 +230,7 @@ impl<M> Variable<M> {
         variability: Variability,
         field: impl Fn(&mut M) -> &mut bool + Send + Sync + 'static,
     ) -> Self {
-        Self::with(name, causality, variability, Accessor::Boolean(Box::new(field)))
+        Self::with(name, causality, variability, Accessor::Boolean(Access::Computed(Box::new(field))))
     }
 
     pub fn description(mut self, text: impl Into<String>) -> Self {

@@ -117,9 +117,9 @@ fn variables_carry_references_causality_and_start_values() {
             assert_eq!(xml.attr("initial"), Some("exact"), "{}", variable.name);
             let start = type_of(&variable.name).attr("start").expect("parameters have a start value");
             let expected = match &variable.accessor {
-                fmi_export::Accessor::Real(f) => format!("{:?}", *f(&mut model)),
-                fmi_export::Accessor::Integer(f) => f(&mut model).to_string(),
-                fmi_export::Accessor::Boolean(f) => f(&mut model).to_string(),
+                fmi_export::Accessor::Real(f) => format!("{:?}", *f.get_mut(&mut model)),
+                fmi_export::Accessor::Integer(f) => f.get_mut(&mut model).to_string(),
+                fmi_export::Accessor::Boolean(f) => f.get_mut(&mut model).to_string(),
             };
             assert_eq!(start, expected, "{}", variable.name);
         }

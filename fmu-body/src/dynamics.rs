@@ -586,6 +586,42 @@ pub fn forward(
     }
 }
 
+/// The stages of the pipeline that depend on the state alone, not on the exoskeleton torque:
+/// kinematics, joint torques (passive, stops, back) and ground forces. The body computes them
+/// early when a master reads outputs between steps, and the next step's first stage starts
+/// from them ([`acceleration_from`]) instead of computing them again.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StateForces {
+    pub kinematics: Kinematics,
+    pub joints: JointTorques,
+    pub contacts: [ContactForce; NC],
+}
+
+/// Stages 1, 3a and 3b at a state, sliding the friction anchors first if `slide`.
+#[inline(always)]
+pub fn state_forces(
+    model: &BodyModel,
+    q: &VectorQ,
+    qd: &VectorQ,
+    anchors: &mut [f64; NC],
+    slide: bool,
+) -> StateForces {
+    let kinematics = kinematics(model, q, qd);
+    let joints = joint_torques(model, q, qd);
+    let contacts = contact_forces(model, &kinematics, anchors, slide);
+    StateForces { kinematics, joints, contacts }
+}
+
+/// The rest of the pipeline from [`StateForces`]: mass matrix, generalised forces with the
+/// exoskeleton torques `exo`, solve.
+#[inline(always)]
+pub fn acceleration_from(model: &BodyModel, forces: &StateForces, exo: &[f64; NJ]) -> Option<VectorQ> {
+    let kin = &forces.kinematics;
+    let mm = mass_matrix(model, kin);
+    let f = generalized_forces(model, kin, &forces.joints, exo, &forces.contacts);
+    solve(&mm, &f, model.params.trunk_fixed)
+}
+
 /// The same pipeline as [`forward`] returning only the accelerations: the integrator's
 /// derivative, with no bookkeeping kept.
 #[inline(always)]
@@ -597,10 +633,5 @@ pub fn acceleration(
     anchors: &mut [f64; NC],
     slide: bool,
 ) -> Option<VectorQ> {
-    let kin = kinematics(model, q, qd);
-    let mm = mass_matrix(model, &kin);
-    let joints = joint_torques(model, q, qd);
-    let contacts = contact_forces(model, &kin, anchors, slide);
-    let f = generalized_forces(model, &kin, &joints, exo, &contacts);
-    solve(&mm, &f, model.params.trunk_fixed)
+    acceleration_from(model, &state_forces(model, q, qd, anchors, slide), exo)
 }

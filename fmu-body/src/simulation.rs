@@ -4,8 +4,8 @@ use nalgebra::{Vector2, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::dynamics::{
-    acceleration, back_energy, contact_forces, forward, joint_torques, kinematics, mass_matrix,
-    stop_energy, ContactForce, Evaluation, Kinematics, MassMatrix, VectorQ,
+    acceleration, acceleration_from, back_energy, forward, kinematics, mass_matrix, state_forces,
+    stop_energy, Evaluation, Kinematics, MassMatrix, StateForces, VectorQ,
 };
 use crate::model::{dof, BodyModel, NC, NJ, NQ};
 use crate::fastmath::exp_n;
@@ -106,13 +106,54 @@ fn all_finite<const N: usize>(values: &[f64; N]) -> bool {
     values.iter().fold(true, |finite, v| finite & v.is_finite())
 }
 
+/// Whether [`Body::substep`] takes the AVX2 path: when the CPU has it, unless the environment
+/// variable `FMU_BODY_BASELINE` is set (for instruction counters such as valgrind 3.19, which
+/// do not decode every AVX instruction; both paths give the same results).
+#[cfg(target_arch = "x86_64")]
+fn use_avx2() -> bool {
+    static AVX2: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *AVX2.get_or_init(|| {
+        std::arch::is_x86_feature_detected!("avx2") && std::env::var_os("FMU_BODY_BASELINE").is_none()
+    })
+}
+
 /// The body: constant model, integrated state and the exoskeleton torques held over a step.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Body {
-    pub model: BodyModel,
+    model: BodyModel,
     pub state: BodyState,
     /// Exoskeleton torque per leg joint (N·m), hip_l … ankle_r, held constant over a step.
     pub torque: [f64; NJ],
+    /// The torque-independent part of the next step's first stage, kept when outputs were
+    /// computed at the present state (not part of the body's value: not compared, not saved).
+    #[serde(skip)]
+    stage_one: StageOneCache,
+}
+
+/// [`StateForces`] at one state, keyed by the exact bits of that state (with the anchors
+/// already slid), so that it is used only where it equals what the step would compute.
+#[derive(Debug, Clone, Default)]
+struct StageOneCache(Option<(BodyState, StateForces)>);
+
+impl PartialEq for StageOneCache {
+    /// A cache is not part of the value it speeds up.
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+/// Whether two states have the same coordinates, velocities and anchors, bit for bit (so
+/// that −0.0 and 0.0 differ, as they may in a sine).
+fn same_bits(a: &BodyState, b: &BodyState) -> bool {
+    let same = |x: &[f64], y: &[f64]| x.iter().zip(y).fold(true, |same, (u, v)| same & (u.to_bits() == v.to_bits()));
+    same(&a.q, &b.q) & same(&a.qd, &b.qd) & same(&a.anchors, &b.anchors)
+}
+
+impl StageOneCache {
+    /// The forces, if they were computed at `state`.
+    fn at(&self, state: &BodyState) -> Option<&StateForces> {
+        self.0.as_ref().filter(|(key, _)| same_bits(key, state)).map(|(_, forces)| forces)
+    }
 }
 
 impl Body {
@@ -137,6 +178,20 @@ impl Body {
                 anchors,
             },
             torque: [0.0; NJ],
+            stage_one: StageOneCache::default(),
+        }
+    }
+
+    /// The constant model.
+    pub fn model(&self) -> &BodyModel {
+        &self.model
+    }
+
+    /// Moves the ground to `height` (m), e.g. between steps (`ground.height` is tunable).
+    pub fn set_ground_height(&mut self, height: f64) {
+        if height.to_bits() != self.model.params.ground_height.to_bits() {
+            self.model.params.ground_height = height;
+            self.stage_one = StageOneCache::default();
         }
     }
 
@@ -154,12 +209,15 @@ impl Body {
         let whole = (ratio + 1e-9).floor();
         let rest = h - whole * dt;
         let count = whole as u64;
+        // The first stage may start from the forces kept when outputs were read at this state.
+        let mut kept = self.stage_one.at(&self.state).is_some();
         for _ in 0..count {
-            self.substep(dt);
+            self.substep(dt, std::mem::take(&mut kept));
         }
         if rest > 1e-9 * dt {
-            self.substep(rest);
+            self.substep(rest, kept);
         }
+        self.stage_one.0 = None;
         self.state.time = saved.time + h;
         let s = &self.state;
         if all_finite(&s.q) & all_finite(&s.qd) & all_finite(&s.anchors) {
@@ -177,34 +235,39 @@ impl Body {
     /// run time. AVX2 without FMA performs the same IEEE operations in the same order, only
     /// more of them per instruction (and without SSE's register copies), so both paths give
     /// bit-identical results (tested); the AVX2 one is faster.
-    fn substep(&mut self, dt: f64) {
+    /// `kept`: start from the forces in `stage_one` (checked by the caller to be at this state).
+    fn substep(&mut self, dt: f64, kept: bool) {
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
+        if use_avx2() {
             // SAFETY: the CPU supports AVX2, checked just above.
-            unsafe { self.substep_avx2(dt) };
+            unsafe { self.substep_avx2(dt, kept) };
             return;
         }
-        self.substep_portable(dt);
+        self.substep_portable(dt, kept);
     }
 
     /// [`Body::substep`] compiled with AVX2 enabled.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    fn substep_avx2(&mut self, dt: f64) {
-        self.substep_portable(dt);
+    fn substep_avx2(&mut self, dt: f64, kept: bool) {
+        self.substep_portable(dt, kept);
     }
 
     /// One internal step on the baseline instruction set, whatever the CPU (also the
     /// reference the AVX2 path is tested against).
     pub fn substep_baseline(&mut self, dt: f64) {
-        self.substep_portable(dt);
+        self.substep_portable(dt, false);
     }
 
     /// The integrator proper. The friction anchors slide at the start of the step (stage one)
     /// and are held through the stages, so the derivative is a smooth function of (q, q̇)
     /// within the step. A singular mass matrix yields NaN, caught by [`Body::step`].
+    /// With `kept`, stage one starts from [`Body::stage_one`]: [`state_forces`] at the present
+    /// state with the anchors slid, exactly what it would compute, so the result is the same
+    /// bit for bit.
     #[inline(always)]
-    fn substep_portable(&mut self, dt: f64) {
+    fn substep_portable(&mut self, dt: f64, kept: bool) {
+        let stage_one = if kept { self.stage_one.0.as_ref().map(|(_, forces)| forces) } else { None };
         let model = &self.model;
         let exo = &self.torque;
         let s = &mut self.state;
@@ -221,21 +284,26 @@ impl Body {
         ) -> VectorQ {
             acceleration(model, q, qd, exo, anchors, slide).unwrap_or(VectorQ::repeat(f64::NAN))
         }
+        // Stage one: slides the anchors (once per step) and evaluates at the present state.
+        let first = |anchors: &mut [f64; NC]| match stage_one {
+            Some(forces) => acceleration_from(model, forces, exo).unwrap_or(VectorQ::repeat(f64::NAN)),
+            None => derivative(model, exo, &q, &qd, anchors, true),
+        };
         let (q_new, qd_new) = match model.params.solver.method {
             Method::SemiImplicitEuler => {
-                let a = derivative(model, exo, &q, &qd, &mut s.anchors, true);
+                let a = first(&mut s.anchors);
                 let qd1 = qd + a * dt;
                 (q + qd1 * dt, qd1)
             }
             Method::Heun => {
-                let a1 = derivative(model, exo, &q, &qd, &mut s.anchors, true);
+                let a1 = first(&mut s.anchors);
                 let (q2, qd2) = (q + qd * dt, qd + a1 * dt);
                 let a2 = derivative(model, exo, &q2, &qd2, &mut s.anchors, false);
                 (q + (qd + qd2) * (0.5 * dt), qd + (a1 + a2) * (0.5 * dt))
             }
             Method::Rk4 => {
                 let half = 0.5 * dt;
-                let a1 = derivative(model, exo, &q, &qd, &mut s.anchors, true);
+                let a1 = first(&mut s.anchors);
                 let (q2, qd2) = (q + qd * half, qd + a1 * half);
                 let a2 = derivative(model, exo, &q2, &qd2, &mut s.anchors, false);
                 let (q3, qd3) = (q + qd2 * half, qd + a2 * half);
@@ -332,15 +400,39 @@ impl Body {
         energy
     }
 
-    /// Kinematics at the present state, with the friction anchors slid to the friction limit
-    /// (idempotent, and what the next step does first) so that the ground forces and the
-    /// friction springs' energy read from them are the ones the next step starts from.
-    fn kinematics_with_slid_anchors(&mut self) -> (Kinematics, [ContactForce; NC]) {
+    /// Kinematics, joint and ground forces at the present state, with the friction anchors
+    /// slid to the friction limit (idempotent, and what the next step does first) so that the
+    /// ground forces and the friction springs' energy read from them are the ones the next
+    /// step starts from. Kept in [`Body::stage_one`] for the next step's first stage (and further reads).
+    fn keep_state_forces(&mut self) {
+        if self.stage_one.at(&self.state).is_none() {
+            let forces = self.slid_state_forces();
+            self.stage_one.0 = Some((self.state, forces));
+        }
+    }
+
+    /// [`state_forces`] at the present state with the anchors slid, on the same code path as
+    /// [`Body::substep`] so that what is kept is exactly what the step would compute.
+    fn slid_state_forces(&mut self) -> StateForces {
+        #[cfg(target_arch = "x86_64")]
+        if use_avx2() {
+            // SAFETY: the CPU supports AVX2, checked just above.
+            return unsafe { self.slid_state_forces_avx2() };
+        }
+        self.slid_state_forces_portable()
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn slid_state_forces_avx2(&mut self) -> StateForces {
+        self.slid_state_forces_portable()
+    }
+
+    #[inline(always)]
+    fn slid_state_forces_portable(&mut self) -> StateForces {
         let q = VectorQ::from(self.state.q);
         let qd = VectorQ::from(self.state.qd);
-        let kin = kinematics(&self.model, &q, &qd);
-        let contacts = contact_forces(&self.model, &kin, &mut self.state.anchors, true);
-        (kin, contacts)
+        state_forces(&self.model, &q, &qd, &mut self.state.anchors, true)
     }
 
     /// Copies the outputs that are plain state values (joint angles and velocities, pelvis,
@@ -359,23 +451,18 @@ impl Body {
     /// reads, say, only the ground forces pays for kinematics and contact alone. The values are
     /// bit-identical to those of [`Body::outputs`].
     pub fn derived_outputs(&mut self, group: OutputGroup, out: &mut Outputs) {
-        let (kin, contacts) = self.kinematics_with_slid_anchors();
-        self.derived_outputs_at(group, &kin, &contacts, out);
+        self.keep_state_forces();
+        if let Some((_, forces)) = &self.stage_one.0 {
+            self.derived_outputs_at(group, forces, out);
+        }
     }
 
     /// [`Body::derived_outputs`] from the kinematics and ground forces at the present state.
-    fn derived_outputs_at(
-        &self,
-        group: OutputGroup,
-        kin: &Kinematics,
-        contacts: &[ContactForce; NC],
-        out: &mut Outputs,
-    ) {
+    fn derived_outputs_at(&self, group: OutputGroup, forces: &StateForces, out: &mut Outputs) {
+        let (kin, contacts) = (&forces.kinematics, &forces.contacts);
         match group {
             OutputGroup::Motion => {
-                let q = VectorQ::from(self.state.q);
-                let qd = VectorQ::from(self.state.qd);
-                out.passive_torque = joint_torques(&self.model, &q, &qd).passive;
+                out.passive_torque = forces.joints.passive;
                 let com = kin.center_of_mass(&self.model);
                 out.com = [com.x, com.y];
                 for leg in 0..2 {
@@ -398,9 +485,11 @@ impl Body {
     pub fn outputs(&mut self) -> Outputs {
         let mut out = Outputs::default();
         self.state_outputs(&mut out);
-        let (kin, contacts) = self.kinematics_with_slid_anchors();
-        for group in [OutputGroup::Motion, OutputGroup::Energy] {
-            self.derived_outputs_at(group, &kin, &contacts, &mut out);
+        self.keep_state_forces();
+        if let Some((_, forces)) = &self.stage_one.0 {
+            for group in [OutputGroup::Motion, OutputGroup::Energy] {
+                self.derived_outputs_at(group, forces, &mut out);
+            }
         }
         out
     }

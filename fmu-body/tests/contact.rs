@@ -166,7 +166,7 @@ fn derived_output_groups_equal_the_full_pipeline() {
     assert_eq!(full.passive_torque, eval.joints.passive);
     assert_eq!(full.kinetic_energy, b.kinetic_energy(&eval));
     assert_eq!(full.potential_energy, b.potential_energy(&eval));
-    let com = eval.kinematics.center_of_mass(&b.model);
+    let com = eval.kinematics.center_of_mass(b.model());
     assert_eq!(full.com, [com.x, com.y]);
     for leg in 0..2 {
         let (heel, toe) = (&eval.contacts[2 * leg], &eval.contacts[2 * leg + 1]);

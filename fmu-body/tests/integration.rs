@@ -234,3 +234,39 @@ fn the_vectorised_path_is_bit_identical_to_the_baseline() {
         }
     }
 }
+
+/// Reading outputs between steps keeps the state-only forces for the next step's first stage
+/// (`Body::derived_outputs`); the trajectory must be the same, bit for bit, as without reads,
+/// also with a torque that changes every step (it is not part of what is kept), a moved
+/// ground, and steps of more than one sub-step.
+#[test]
+fn reading_outputs_between_steps_does_not_change_the_trajectory() {
+    for s in [scenario::impact(), scenario::standing(), scenario::slide()] {
+        for method in [Method::SemiImplicitEuler, Method::Heun, Method::Rk4] {
+            let mut p = s.params;
+            p.solver.method = method;
+            let mut reading = body(p, &s);
+            let mut silent = body(p, &s);
+            let target: [f64; 6] = std::array::from_fn(|j| s.q0[3 + j]);
+            for n in 0..600 {
+                let out = reading.outputs();
+                let torque = scenario::hold_posture(&out.angle, &out.velocity, &target);
+                reading.torque = torque;
+                silent.torque = torque;
+                if n == 300 {
+                    reading.set_ground_height(p.ground_height + 0.002);
+                    silent.set_ground_height(p.ground_height + 0.002);
+                }
+                let h = if n % 7 == 0 { 2.5e-3 } else { 1e-3 };
+                let (a, b) = (reading.step(h), silent.step(h));
+                assert_eq!(a, b, "{method:?}, step {n}");
+                if a.is_err() {
+                    // Semi-implicit Euler with this PD diverges; a failed step restores the
+                    // state before it, whose anchors the read had already slid.
+                    break;
+                }
+                assert_eq!(reading.state, silent.state, "{method:?}, step {n}");
+            }
+        }
+    }
+}

@@ -297,8 +297,8 @@ impl Slave for BodyCore {
                 BodyVar::Torque(j) => body.torque[j],
                 BodyVar::Q0(i) => self.q0[i],
                 BodyVar::Qd0(i) => self.qd0[i],
-                BodyVar::GroundHeight => body.model.params.ground_height,
-                BodyVar::SolverStep => body.model.params.solver.step,
+                BodyVar::GroundHeight => body.model().params.ground_height,
+                BodyVar::SolverStep => body.model().params.solver.step,
                 BodyVar::TrunkFixed | BodyVar::StopsEnabled => f64::NAN,
             };
         }

@@ -16,7 +16,7 @@
 
 use std::sync::OnceLock;
 
-use fmi_export::{Causality, DefaultExperiment, FmuModel, ModelError, Variability, Variable};
+use fmi_export::{field, Causality, DefaultExperiment, Field, FmuModel, ModelError, Variability, Variable};
 use fmu_body::{
     dof, scenario, Body, BodyModel, BodyParams, Method, OutputGroup, Outputs, JOINT_NAMES, NJ, NQ,
 };
@@ -158,33 +158,25 @@ fn parameter(
     table.len() - 1
 }
 
-/// Adds a Real output; derived ones (`Some(group)`) are computed on demand.
+/// Adds a Real output that is a copy of the state (written after each step): a plain field.
+fn state_output(table: &mut Table, name: &str, unit: &str, description: &str, field: Field<BodyFmu, f64>) {
+    let v = Variable::real_field(name, Causality::Output, Variability::Continuous, field);
+    table.push(v.unit(unit).description(description));
+}
+
+/// Adds a derived Real output of `group`, computed on demand when first read after a step.
 fn output(
     table: &mut Table,
     name: &str,
     unit: &str,
     description: &str,
-    derived: Option<OutputGroup>,
+    group: OutputGroup,
     field: impl Fn(&mut Outputs) -> &mut f64 + Send + Sync + 'static,
 ) {
-    let v = if let Some(group) = derived {
-        Variable::real(
-            name,
-            Causality::Output,
-            Variability::Continuous,
-            move |m: &mut BodyFmu| {
-                m.refresh_derived(group);
-                field(&mut m.outputs)
-            },
-        )
-    } else {
-        Variable::real(
-            name,
-            Causality::Output,
-            Variability::Continuous,
-            move |m: &mut BodyFmu| field(&mut m.outputs),
-        )
-    };
+    let v = Variable::real(name, Causality::Output, Variability::Continuous, move |m: &mut BodyFmu| {
+        m.refresh_derived(group);
+        field(&mut m.outputs)
+    });
     table.push(v.unit(unit).description(description));
 }
 
@@ -193,11 +185,11 @@ fn build_table() -> Table {
     // ---- inputs
     for (j, joint) in JOINT_NAMES.iter().enumerate() {
         t.push(
-            Variable::real(
+            Variable::real_field(
                 format!("{joint}.torque"),
                 Causality::Input,
                 Variability::Continuous,
-                move |m: &mut BodyFmu| &mut m.torque[j],
+                field!(BodyFmu, torque[j]),
             )
             .unit("N.m")
             .description("exoskeleton torque on the joint (positive: toward positive angle)"),
@@ -205,67 +197,33 @@ fn build_table() -> Table {
     }
     // ---- outputs
     for (j, joint) in JOINT_NAMES.iter().enumerate() {
-        output(
-            &mut t,
-            &format!("{joint}.angle"),
-            "rad",
-            "joint angle",
-            None,
-            move |o| &mut o.angle[j],
-        );
-        output(
-            &mut t,
-            &format!("{joint}.velocity"),
-            "rad/s",
-            "joint angular velocity",
-            None,
-            move |o| &mut o.velocity[j],
-        );
+        let angle = field!(BodyFmu, outputs.angle[j]);
+        state_output(&mut t, &format!("{joint}.angle"), "rad", "joint angle", angle);
+        let velocity = field!(BodyFmu, outputs.velocity[j]);
+        state_output(&mut t, &format!("{joint}.velocity"), "rad/s", "joint angular velocity", velocity);
         output(
             &mut t,
             &format!("{joint}.passive_torque"),
             "N.m",
             "passive tissue torque applied to the joint (-T of Eq. 1)",
-            Some(OutputGroup::Motion),
+            OutputGroup::Motion,
             move |o| &mut o.passive_torque[j],
         );
     }
-    output(&mut t, "pelvis.x", "m", "hip centre, forward", None, |o| {
-        &mut o.pelvis[0]
-    });
-    output(&mut t, "pelvis.y", "m", "hip centre, height", None, |o| {
-        &mut o.pelvis[1]
-    });
-    output(
-        &mut t,
-        "pelvis.vx",
-        "m/s",
-        "hip centre forward velocity",
-        None,
-        |o| &mut o.pelvis_velocity[0],
-    );
-    output(
-        &mut t,
-        "pelvis.vy",
-        "m/s",
-        "hip centre vertical velocity",
-        None,
-        |o| &mut o.pelvis_velocity[1],
-    );
-    output(
-        &mut t,
-        "back.angle",
-        "rad",
-        "trunk pitch relative to the pelvis",
-        None,
-        |o| &mut o.back_angle,
-    );
+    state_output(&mut t, "pelvis.x", "m", "hip centre, forward", field!(BodyFmu, outputs.pelvis[0]));
+    state_output(&mut t, "pelvis.y", "m", "hip centre, height", field!(BodyFmu, outputs.pelvis[1]));
+    let vx = field!(BodyFmu, outputs.pelvis_velocity[0]);
+    state_output(&mut t, "pelvis.vx", "m/s", "hip centre forward velocity", vx);
+    let vy = field!(BodyFmu, outputs.pelvis_velocity[1]);
+    state_output(&mut t, "pelvis.vy", "m/s", "hip centre vertical velocity", vy);
+    let back = field!(BodyFmu, outputs.back_angle);
+    state_output(&mut t, "back.angle", "rad", "trunk pitch relative to the pelvis", back);
     output(
         &mut t,
         "com.x",
         "m",
         "whole-body centre of mass, forward",
-        Some(OutputGroup::Motion),
+        OutputGroup::Motion,
         |o| &mut o.com[0],
     );
     output(
@@ -273,7 +231,7 @@ fn build_table() -> Table {
         "com.y",
         "m",
         "whole-body centre of mass, height",
-        Some(OutputGroup::Motion),
+        OutputGroup::Motion,
         |o| &mut o.com[1],
     );
     for (leg, side) in ["l", "r"].iter().enumerate() {
@@ -282,7 +240,7 @@ fn build_table() -> Table {
             &format!("grf_{side}.x"),
             "N",
             "ground reaction force on the foot, forward",
-            Some(OutputGroup::Motion),
+            OutputGroup::Motion,
             move |o| &mut o.grf[leg][0],
         );
         output(
@@ -290,7 +248,7 @@ fn build_table() -> Table {
             &format!("grf_{side}.y"),
             "N",
             "ground reaction force on the foot, up",
-            Some(OutputGroup::Motion),
+            OutputGroup::Motion,
             move |o| &mut o.grf[leg][1],
         );
     }
@@ -300,7 +258,7 @@ fn build_table() -> Table {
             &format!("heel_{side}.x"),
             "m",
             "heel contact point",
-            Some(OutputGroup::Motion),
+            OutputGroup::Motion,
             move |o| &mut o.heel[leg][0],
         );
         output(
@@ -308,7 +266,7 @@ fn build_table() -> Table {
             &format!("heel_{side}.y"),
             "m",
             "heel contact point",
-            Some(OutputGroup::Motion),
+            OutputGroup::Motion,
             move |o| &mut o.heel[leg][1],
         );
         output(
@@ -316,7 +274,7 @@ fn build_table() -> Table {
             &format!("toe_{side}.x"),
             "m",
             "toe contact point",
-            Some(OutputGroup::Motion),
+            OutputGroup::Motion,
             move |o| &mut o.toe[leg][0],
         );
         output(
@@ -324,11 +282,11 @@ fn build_table() -> Table {
             &format!("toe_{side}.y"),
             "m",
             "toe contact point",
-            Some(OutputGroup::Motion),
+            OutputGroup::Motion,
             move |o| &mut o.toe[leg][1],
         );
     }
-    output(&mut t, "energy.kinetic", "J", "kinetic energy", Some(OutputGroup::Energy), |o| {
+    output(&mut t, "energy.kinetic", "J", "kinetic energy", OutputGroup::Energy, |o| {
         &mut o.kinetic_energy
     });
     output(
@@ -336,7 +294,7 @@ fn build_table() -> Table {
         "energy.potential",
         "J",
         "gravity + elastic energy of the enabled passive tissues, stops, back spring, ground and friction springs",
-        Some(OutputGroup::Energy),
+        OutputGroup::Energy,
         |o| &mut o.potential_energy,
     );
     // ---- start values
@@ -754,7 +712,7 @@ impl FmuModel for BodyFmu {
             .as_mut()
             .ok_or_else(|| ModelError::StepFailed("the FMU is not initialised".into()))?;
         body.torque = self.torque;
-        body.model.params.ground_height = self.params.ground_height;
+        body.set_ground_height(self.params.ground_height);
         let result = body
             .step(step_size)
             .map_err(|e| ModelError::StepFailed(e.to_string()));

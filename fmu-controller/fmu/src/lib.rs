@@ -29,7 +29,7 @@
 
 use std::sync::OnceLock;
 
-use fmi_export::{Causality, DefaultExperiment, FmuModel, ModelError, Variability, Variable};
+use fmi_export::{field, Causality, DefaultExperiment, Field, FmuModel, ModelError, Variability, Variable};
 use fmu_controller::cpg::{Integrator, Leg};
 use fmu_controller::impedance::JointReference;
 use fmu_controller::params::{self, ControllerParams, Joint, ParameterId, PARAMETER_COUNT};
@@ -168,11 +168,9 @@ fn real_parameter(
     Variable::real(name, Causality::Parameter, Variability::Fixed, field)
 }
 
-fn output(
-    name: impl Into<String>,
-    field: impl Fn(&mut ControllerFmu) -> &mut f64 + Send + Sync + 'static,
-) -> Variable<ControllerFmu> {
-    Variable::real(name, Causality::Output, Variability::Continuous, field)
+/// An output: a plain field the model writes after each step.
+fn output(name: impl Into<String>, field: Field<ControllerFmu, f64>) -> Variable<ControllerFmu> {
+    Variable::real_field(name, Causality::Output, Variability::Continuous, field)
 }
 
 fn knot_description(id: ParameterId) -> String {
@@ -274,21 +272,21 @@ fn build_table() -> Vec<Variable<ControllerFmu>> {
     );
     for (slot, joint) in JOINT_NAMES.iter().enumerate() {
         table.push(
-            Variable::real(
+            Variable::real_field(
                 format!("{joint}.angle"),
                 Causality::Input,
                 Variability::Continuous,
-                move |m: &mut ControllerFmu| &mut m.angle[slot],
+                field!(ControllerFmu, angle[slot]),
             )
             .description("joint angle")
             .unit("rad"),
         );
         table.push(
-            Variable::real(
+            Variable::real_field(
                 format!("{joint}.velocity"),
                 Causality::Input,
                 Variability::Continuous,
-                move |m: &mut ControllerFmu| &mut m.velocity[slot],
+                field!(ControllerFmu, velocity[slot]),
             )
             .description("joint angular velocity")
             .unit("rad/s"),
@@ -296,37 +294,31 @@ fn build_table() -> Vec<Variable<ControllerFmu>> {
     }
     for (slot, joint) in JOINT_NAMES.iter().enumerate() {
         table.extend([
-            output(format!("{joint}.torque"), move |m| &mut m.torque[slot])
+            output(format!("{joint}.torque"), field!(ControllerFmu, torque[slot]))
                 .description(
                     "exoskeleton torque -[k (angle - theta_ref) + b (velocity - theta_ref_rate)]",
                 )
                 .unit("N.m")
                 .direct_feedthrough(),
-            output(format!("{joint}.theta_ref"), move |m| {
-                &mut m.theta_ref[slot]
-            })
+            output(format!("{joint}.theta_ref"), field!(ControllerFmu, theta_ref[slot]))
             .description("filtered reference angle")
             .unit("rad"),
-            output(format!("{joint}.theta_ref_rate"), move |m| {
-                &mut m.theta_ref_rate[slot]
-            })
+            output(format!("{joint}.theta_ref_rate"), field!(ControllerFmu, theta_ref_rate[slot]))
             .description("reference angular velocity (right-hand side of Eq. 6)")
             .unit("rad/s"),
-            output(format!("{joint}.stiffness"), move |m| {
-                &mut m.stiffness[slot]
-            })
+            output(format!("{joint}.stiffness"), field!(ControllerFmu, stiffness[slot]))
             .description("filtered stiffness, never negative")
             .unit("N.m/rad"),
-            output(format!("{joint}.damping"), move |m| &mut m.damping[slot])
+            output(format!("{joint}.damping"), field!(ControllerFmu, damping[slot]))
                 .description("filtered damping, never negative")
                 .unit("N.m.s/rad"),
         ]);
     }
     table.extend([
-        output("phase_l", |m| &mut m.phase[0])
+        output("phase_l", field!(ControllerFmu, phase[0]))
             .description("gait phase of the left leg in [0, 2 pi)")
             .unit("rad"),
-        output("phase_r", |m| &mut m.phase[1])
+        output("phase_r", field!(ControllerFmu, phase[1]))
             .description("gait phase of the right leg in [0, 2 pi)")
             .unit("rad"),
     ]);
