@@ -79,9 +79,17 @@ pub struct StopRules {
 impl Default for StopRules {
     /// Table 1 ranges widened by 0.2 rad; centre of mass within (0.4, 1.5) m.
     fn default() -> Self {
+        StopRules::for_ranges(TABLE1_RANGE)
+    }
+}
+
+impl StopRules {
+    /// The rules for a body whose hip, knee and ankle (both legs) have the passive ranges
+    /// `[θmin, θmax]` (rad) of `ranges`, widened by [`EXPLODE_MARGIN`].
+    pub fn for_ranges(ranges: [(f64, f64); 3]) -> Self {
         let mut joint_ranges = [(0.0, 0.0); 6];
         for (i, range) in joint_ranges.iter_mut().enumerate() {
-            let (lo, hi) = TABLE1_RANGE[i % 3];
+            let (lo, hi) = ranges[i % 3];
             *range = (lo - EXPLODE_MARGIN, hi + EXPLODE_MARGIN);
         }
         StopRules {

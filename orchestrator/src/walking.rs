@@ -63,6 +63,11 @@ pub struct WalkingProbe {
     sources: [(usize, u32); PROBE_VALUES],
     bound: Option<ProbeSources>,
     values: [f64; PROBE_VALUES],
+    /// The body's `passive.{hip,knee,ankle}.theta_{min,max}` parameters (slave, value
+    /// references), if it has them: the stop rules' joint ranges follow the body's own.
+    range_parameters: Option<(usize, [u32; 6])>,
+    /// The stop rules; their joint ranges are read from the body at the start of each run
+    /// (Table 1 for a body without those parameters).
     pub rules: StopRules,
     accumulator: MetricsAccumulator,
     stop: Option<StopReason>,
@@ -94,6 +99,16 @@ impl WalkingProbe {
         for joint in JOINTS {
             sources.push(find(roles.controller, &format!("{joint}.torque"))?);
         }
+        let body = &system.fmus[roles.body].interface;
+        let mut range_refs = Vec::with_capacity(6);
+        for joint in ["hip", "knee", "ankle"] {
+            for bound in ["theta_min", "theta_max"] {
+                if let Some(v) = body.variable(&format!("passive.{joint}.{bound}")) {
+                    range_refs.push(v.value_reference);
+                }
+            }
+        }
+        let range_parameters = <[u32; 6]>::try_from(range_refs).ok().map(|refs| (roles.body, refs));
         let sources: [(usize, u32); PROBE_VALUES] = sources
             .try_into()
             .map_err(|_| SystemError::Invalid("walking probe: wrong number of monitored variables".into()))?;
@@ -101,6 +116,7 @@ impl WalkingProbe {
             sources,
             bound: None,
             values: [0.0; PROBE_VALUES],
+            range_parameters,
             rules: StopRules::default(),
             accumulator: MetricsAccumulator::new(),
             stop: None,
@@ -127,6 +143,31 @@ impl WalkingProbe {
     /// The last sample that entered the metrics.
     pub fn last_sample(&self) -> &WalkingSample {
         self.accumulator.last_sample()
+    }
+
+    /// Sets the stop rules' joint ranges from the body's passive-range parameters (once per
+    /// run, at its first communication point), so that a system that overrides them is judged
+    /// by its own body. Refuses ranges that are not finite or empty.
+    fn read_joint_ranges(&mut self, slaves: &mut [Box<dyn Slave>]) -> Result<(), SlaveError> {
+        let Some((body, refs)) = self.range_parameters else {
+            return Ok(());
+        };
+        let mut values = [0.0; 6];
+        slaves[body].get_real(&refs, &mut values)?;
+        let ranges: [(f64, f64); 3] = std::array::from_fn(|j| (values[2 * j], values[2 * j + 1]));
+        if let Some(j) = ranges.iter().position(|(lo, hi)| !(lo.is_finite() && hi.is_finite() && lo < hi)) {
+            let (lo, hi) = ranges[j];
+            return Err(SlaveError {
+                instance: slaves[body].instance_name().to_owned(),
+                call: "stop rules",
+                status: format!(
+                    "passive.{}.theta_min/theta_max = [{lo}, {hi}] rad is not a finite, non-empty range",
+                    ["hip", "knee", "ankle"][j]
+                ),
+            });
+        }
+        self.rules = StopRules::for_ranges(ranges);
+        Ok(())
     }
 
     /// How many of the monitored values come from the exchange buffers (after the first
@@ -169,7 +210,13 @@ fn bind(sources: &[(usize, u32)], exchange: &Exchange<'_>) -> ProbeSources {
 
 impl Observer for WalkingProbe {
     fn observe(&mut self, time: f64, slaves: &mut [Box<dyn Slave>], exchange: &Exchange<'_>) -> Result<Flow, SlaveError> {
-        let bound = self.bound.get_or_insert_with(|| bind(&self.sources, exchange));
+        if self.bound.is_none() {
+            self.bound = Some(bind(&self.sources, exchange));
+            self.read_joint_ranges(slaves)?;
+        }
+        let Some(bound) = self.bound.as_mut() else {
+            return Ok(Flow::Continue);
+        };
         for read in &mut bound.direct {
             slaves[read.fmu].get_real(&read.refs, &mut read.buffer)?;
             for (&target, &value) in read.targets.iter().zip(&read.buffer) {

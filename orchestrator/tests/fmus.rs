@@ -268,3 +268,31 @@ fn optimize_smoke_through_fmus() {
         std::fs::read_to_string(run.join("best/walk.csv")).expect("best csv")
     );
 }
+
+/// The stop rules judge the body by its own passive ranges: a system that narrows the hip's
+/// range (here so that the standing posture, hip at 0 rad, lies outside θmax + 0.2) stops at
+/// once for the hip, where the default body walks on.
+#[test]
+fn stop_rules_follow_the_bodys_passive_ranges() {
+    let mut description = walking_description(0.2);
+    if let Some(body) = description.fmu.get_mut("body") {
+        body.parameters.insert("passive.hip.theta_max".into(), toml::Value::Float(-0.3));
+    }
+    let system = load_and_resolve(&description).expect("resolve");
+    let names = monolithic::controller_parameter_names();
+    let params = monolithic::default_controller_parameters();
+    let mut narrowed = WalkingEvaluator::from_fmus(&system, names).expect("evaluator");
+    let outcome = narrowed.evaluate(&params).expect("run");
+    match &outcome.stop {
+        StopReason::JointOutOfRange { joint, angle } => {
+            assert!(joint.starts_with("hip"), "stopped for {joint}");
+            assert!(*angle > -0.1, "hip angle {angle} is inside the narrowed range");
+        }
+        other => panic!("expected a hip out of range, got {other:?}"),
+    }
+    assert!(outcome.metrics.time < 0.01, "ran {} s", outcome.metrics.time);
+
+    let mut default = WalkingEvaluator::from_fmus(&walking_system(0.2), names).expect("evaluator");
+    let outcome = default.evaluate(&params).expect("run");
+    assert!(!matches!(outcome.stop, StopReason::JointOutOfRange { .. }), "{:?}", outcome.stop);
+}
