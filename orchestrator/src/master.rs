@@ -25,6 +25,7 @@
 //! the trajectory (see the convergence test in `tests/fmus.rs`).
 
 use crate::error::{SlaveError, SystemError};
+use crate::fmu::description::{Dependencies, VarType};
 use crate::slave::{Slave, StartValue};
 use crate::system::{Connection, ResolvedSystem};
 
@@ -118,6 +119,9 @@ impl<'a> Exchange<'a> {
 
 /// One batch of the exchange: values read from one slave's outputs, written to another's
 /// inputs, in one `fmi2GetReal` and one `fmi2SetReal`.
+///
+/// `from_refs` may be longer than `to_refs`: the values after the forwarded ones are only
+/// monitored ([`Master::monitor`]), read in the same call for the observers.
 #[derive(Debug, Clone)]
 pub struct Transfer {
     pub from: usize,
@@ -327,11 +331,57 @@ impl Master {
         }
     }
 
+    /// Also reads outputs `value_references` of slave `fmu` at every communication point, for
+    /// the observers ([`Exchange::locate`] finds them): in the same `fmi2GetReal` as the
+    /// exchange already makes on that slave, after its forwarded values, or in one more call
+    /// at the end of the exchange if it reads nothing from `fmu`. Either way they are read
+    /// after every input is set, so feedthrough outputs are consistent. References already
+    /// read are not added twice.
+    pub fn monitor(&mut self, fmu: usize, value_references: &[u32]) -> Result<(), SystemError> {
+        if fmu >= self.slaves.len() {
+            return Err(SystemError::Invalid(format!("monitor: no slave {fmu} (there are {})", self.slaves.len())));
+        }
+        for &vr in value_references {
+            if Exchange::new(&self.transfers).locate(fmu, vr).is_some() {
+                continue;
+            }
+            // Join the last transfer from `fmu`, unless a later one sets an input the value
+            // depends on directly (per <ModelStructure>; all inputs if not declared): then it
+            // is read in a new transfer at the end, after every input is set.
+            let interface = self.slaves[fmu].interface();
+            let variable = interface.variables.iter().find(|v| v.var_type == VarType::Real && v.value_reference == vr);
+            let depends_on = |input_ref: u32| match variable.and_then(|v| v.output_dependencies.as_ref()) {
+                Some(Dependencies::Inputs(inputs)) => inputs.iter().any(|&i| {
+                    interface.variables.get(i).is_some_and(|input| input.var_type == VarType::Real && input.value_reference == input_ref)
+                }),
+                _ => true,
+            };
+            let last_from = self.transfers.iter().rposition(|t| t.from == fmu);
+            let stale_there = |i: usize| {
+                self.transfers[i + 1..].iter().any(|t| t.to == fmu && t.to_refs.iter().any(|&r| depends_on(r)))
+            };
+            let index = match last_from {
+                Some(i) if !stale_there(i) => i,
+                _ => {
+                    self.transfers.push(Transfer { from: fmu, from_refs: Vec::new(), to: fmu, to_refs: Vec::new(), buffer: Vec::new() });
+                    self.transfers.len() - 1
+                }
+            };
+            let transfer = &mut self.transfers[index];
+            transfer.from_refs.push(vr);
+            transfer.buffer.push(0.0);
+        }
+        Ok(())
+    }
+
     #[inline]
     fn exchange(&mut self) -> Result<(), SlaveError> {
         for transfer in &mut self.transfers {
             self.slaves[transfer.from].get_real(&transfer.from_refs, &mut transfer.buffer)?;
-            self.slaves[transfer.to].set_real(&transfer.to_refs, &transfer.buffer)?;
+            if !transfer.to_refs.is_empty() {
+                let forwarded = transfer.buffer.get(..transfer.to_refs.len()).unwrap_or(&transfer.buffer);
+                self.slaves[transfer.to].set_real(&transfer.to_refs, forwarded)?;
+            }
         }
         Ok(())
     }
@@ -607,6 +657,51 @@ pub(crate) mod tests {
         assert_eq!((transfers[0].from, transfers[0].to), (0, 1));
         assert_eq!(transfers[0].from_refs.len(), 2);
         assert_eq!((transfers[1].from, transfers[1].to), (1, 0));
+    }
+
+    /// Checks at every point that the exchange holds what the slaves report for `watched`.
+    struct ExchangeMatchesSlaves {
+        watched: Vec<(usize, u32)>,
+        points: usize,
+    }
+
+    impl Observer for ExchangeMatchesSlaves {
+        fn observe(&mut self, _time: f64, slaves: &mut [Box<dyn Slave>], exchange: &Exchange<'_>) -> Result<Flow, SlaveError> {
+            for &(fmu, vr) in &self.watched {
+                let slot = exchange.locate(fmu, vr).expect("monitored values are in the exchange");
+                let mut direct = [0.0];
+                slaves[fmu].get_real(&[vr], &mut direct)?;
+                assert_eq!(exchange.get(slot), Some(direct[0]), "slave {fmu}, vr {vr}");
+            }
+            self.points += 1;
+            Ok(Flow::Continue)
+        }
+    }
+
+    #[test]
+    fn monitored_values_join_a_read_unless_an_input_is_set_after_it() {
+        let (system, slaves) = oscillator_system(0.01, 0.2);
+        let mut master = Master::new(&system, slaves).expect("master");
+        // The spring's input x (no declared dependencies, so taken as depending on all
+        // inputs): nothing is set on the spring after its read, so it joins that read.
+        master.monitor(1, &[0]).expect("monitor");
+        // The mass's parameter x0 likewise, but the mass's force is set after the mass is
+        // read: a new read at the end of the exchange.
+        master.monitor(0, &[3]).expect("monitor");
+        // Already read by the exchange: nothing added.
+        master.monitor(0, &[0, 1]).expect("monitor");
+        let t = master.transfers();
+        assert_eq!(t.len(), 3);
+        assert_eq!((t[0].from_refs.len(), t[0].to_refs.len()), (2, 2));
+        assert_eq!((t[1].from, t[1].from_refs.len(), t[1].to_refs.len()), (1, 2, 1));
+        assert_eq!((t[2].from, t[2].from_refs.as_slice(), t[2].to_refs.len()), (0, &[3][..], 0));
+        assert!(master.monitor(5, &[0]).is_err());
+
+        master.initialize(&[]).expect("init");
+        let mut check = ExchangeMatchesSlaves { watched: vec![(1, 0), (0, 3), (0, 0), (1, 2)], points: 0 };
+        let end = master.run(&mut check);
+        assert!(end.failure.is_none(), "{:?}", end.failure);
+        assert_eq!(check.points, 21);
     }
 
     #[test]

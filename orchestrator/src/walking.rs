@@ -53,10 +53,11 @@ struct ProbeSources {
 ///
 /// The joint angles and velocities (body → controller) and the torques (controller → body)
 /// are connections of the walking system, so the probe takes them from the exchange buffers
-/// ([`Exchange`]) instead of asking the slaves again: only `com.y` and `pelvis.x` cost an FMI
-/// call. The values are the same either way (read at the same point, with the same inputs
-/// set), so the scores do not change; a system that does not connect some of them still
-/// works, the probe reading those itself.
+/// ([`Exchange`]) instead of asking the slaves again; [`WalkingEvaluator`] has the master
+/// read `com.y` and `pelvis.x` in the same call as the body's connected outputs
+/// ([`Master::monitor`]). The values are the same either way (read at the same point, with
+/// the same inputs set), so the scores do not change; under a master that does not read
+/// some of them, the probe reads those itself.
 #[derive(Debug, Clone)]
 pub struct WalkingProbe {
     /// (slave index, value reference) of each value, in buffer order.
@@ -66,9 +67,11 @@ pub struct WalkingProbe {
     /// The body's `passive.{hip,knee,ankle}.theta_{min,max}` parameters (slave, value
     /// references), if it has them: the stop rules' joint ranges follow the body's own.
     range_parameters: Option<(usize, [u32; 6])>,
-    /// The stop rules; their joint ranges are read from the body at the start of each run
-    /// (Table 1 for a body without those parameters).
+    /// The stop rules. With [`WalkingProbe::ranges_from_body`] their joint ranges are read
+    /// from the body at the start of each run (Table 1 for a body without those parameters).
     pub rules: StopRules,
+    /// Take the joint ranges from the body (default); false keeps `rules` as set.
+    pub ranges_from_body: bool,
     accumulator: MetricsAccumulator,
     stop: Option<StopReason>,
 }
@@ -118,6 +121,7 @@ impl WalkingProbe {
             values: [0.0; PROBE_VALUES],
             range_parameters,
             rules: StopRules::default(),
+            ranges_from_body: true,
             accumulator: MetricsAccumulator::new(),
             stop: None,
         })
@@ -149,7 +153,7 @@ impl WalkingProbe {
     /// run, at its first communication point), so that a system that overrides them is judged
     /// by its own body. Refuses ranges that are not finite or empty.
     fn read_joint_ranges(&mut self, slaves: &mut [Box<dyn Slave>]) -> Result<(), SlaveError> {
-        let Some((body, refs)) = self.range_parameters else {
+        let Some((body, refs)) = self.range_parameters.filter(|_| self.ranges_from_body) else {
             return Ok(());
         };
         let mut values = [0.0; 6];
@@ -294,8 +298,14 @@ impl WalkingEvaluator {
             let start = crate::system::start_value(&controller.name, &controller.interface, name, &toml::Value::Float(0.0))?;
             parameter_refs.push(start.value_reference);
         }
+        let mut master = Master::new(system, slaves)?;
+        // What the stop rules and the score need beyond the connections (com.y, pelvis.x) is
+        // read within the exchange's calls: one fmi2GetReal per slave and step.
+        for &(fmu, value_reference) in &probe.sources {
+            master.monitor(fmu, &[value_reference])?;
+        }
         Ok(WalkingEvaluator {
-            master: Master::new(system, slaves)?,
+            master,
             probe,
             fitness: Fitness::new(roles.fitness),
             controller: roles.controller,
