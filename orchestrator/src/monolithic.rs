@@ -644,9 +644,9 @@ mod tests {
         }
     }
 
-    /// The probe takes the 12 joint states and 6 torques from the exchange buffers; a probe
-    /// that reads them from the slaves instead sees the same values, so the score is the same
-    /// bit for bit.
+    /// The probe takes the 12 joint states, 6 torques, com.y and pelvis.x (the last two
+    /// monitored by the master) from the exchange buffers; a probe that reads them from the
+    /// slaves instead sees the same values, so the score is the same bit for bit.
     #[test]
     fn probe_takes_exchanged_values_and_scores_identically() {
         let mut evaluator = walking_evaluator(0.5);
@@ -654,7 +654,7 @@ mod tests {
         let mut direct = WithoutExchange(evaluator.probe().clone());
         direct.0.clear();
         let outcome = evaluator.run_with(&params, &mut direct).expect("run");
-        assert_eq!(evaluator.probe().exchanged_count(), 18);
+        assert_eq!(evaluator.probe().exchanged_count(), 20);
         assert_eq!(direct.0.exchanged_count(), 0);
         assert!(outcome.metrics.torque_active > 0.0 && outcome.metrics.time > 0.0);
         assert_eq!(direct.0.metrics(), outcome.metrics);
