@@ -625,13 +625,23 @@ impl<M: FmuModel> Instance<M> {
     #[inline]
     pub(crate) fn get_real(&mut self, vrs: &[fmi2ValueReference], values: &mut [fmi2Real]) -> fmi2Status {
         self.refresh_outputs();
+        // The table and the model as locals: disjoint borrows, so the loop keeps the table's
+        // address and length in registers instead of reloading them after every value.
+        let (reals, model) = (&self.layout.reals[..], &mut self.model);
+        let mut unknown = None;
         for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
-            match self.layout.reals.get(vr as usize) {
-                Some(slot) => *value = slot.place.get(&mut self.model),
-                None => return self.unknown_vr("fmi2GetReal", "Real", vr, self.layout.reals.len()),
+            match reals.get(vr as usize) {
+                Some(slot) => *value = slot.place.get(model),
+                None => {
+                    unknown = Some(vr);
+                    break;
+                }
             }
         }
-        fmi2Status::fmi2OK
+        match unknown {
+            None => fmi2Status::fmi2OK,
+            Some(vr) => self.unknown_vr("fmi2GetReal", "Real", vr, self.layout.reals.len()),
+        }
     }
 
     pub(crate) fn get_integer(&mut self, vrs: &[fmi2ValueReference], values: &mut [fmi2Integer]) -> fmi2Status {
@@ -661,7 +671,7 @@ impl<M: FmuModel> Instance<M> {
     pub(crate) fn set_real(&mut self, vrs: &[fmi2ValueReference], values: &[fmi2Real]) -> fmi2Status {
         const F: &str = "fmi2SetReal";
         let state = self.layer.state.bit();
-        let reals = &self.layout.reals;
+        let (reals, model) = (&self.layout.reals[..], &mut self.model);
         let n = vrs.len().min(values.len());
         let (vrs, values) = (&vrs[..n], &values[..n]);
         // One branch per value on the common path: every refusal is sorted out in the cold
@@ -673,14 +683,15 @@ impl<M: FmuModel> Instance<M> {
                 None => false,
             };
         }
-        if !ok {
-            return self.refused_real(F, vrs, values);
-        }
-        for (&vr, &value) in vrs.iter().zip(values) {
-            // Every `vr` was found in the table by the loop above.
-            if let Some(slot) = reals.get(vr as usize) {
-                slot.place.set(&mut self.model, value);
+        if ok {
+            for (&vr, &value) in vrs.iter().zip(values) {
+                // Every `vr` was found in the table by the loop above.
+                if let Some(slot) = reals.get(vr as usize) {
+                    slot.place.set(model, value);
+                }
             }
+        } else {
+            return self.refused_real(F, vrs, values);
         }
         self.layer.outputs_stale = true;
         fmi2Status::fmi2OK

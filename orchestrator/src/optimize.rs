@@ -29,7 +29,19 @@ pub struct ObjectiveSettings {
     pub step: f64,
     /// Longest run (s).
     pub stop_time: f64,
+    /// Also run every particle at this fraction of the communication step (the body
+    /// sub-steps to match) and score it by the worse of the two runs; `None`: one run, as in
+    /// the report. Without it the swarm finds gaits that exist only at the one step it was
+    /// tuned at: the start-up is near a bifurcation, and a gait tuned at 1 ms fell at 2.4 s
+    /// at 0.5, 0.9 or 1.1 ms (found in the first full runs). Absent from older run
+    /// directories, which therefore resume as they started.
+    #[serde(default)]
+    pub check_step_ratio: Option<f64>,
 }
+
+/// The default [`ObjectiveSettings::check_step_ratio`] of `orchestrator optimize`: a second
+/// run at 0.9·h costs about 1.1 runs, so an evaluation costs about 2.1 runs.
+pub const DEFAULT_CHECK_STEP_RATIO: f64 = 0.9;
 
 impl ObjectiveSettings {
     /// The walking system these settings describe, resolved against the FMUs or the cores.
@@ -64,6 +76,11 @@ pub struct WorkerError(String);
 
 impl WalkingObjective {
     pub fn new(settings: ObjectiveSettings) -> Result<Self, Error> {
+        if let Some(ratio) = settings.check_step_ratio {
+            if !(ratio > 0.0 && ratio < 1.0) {
+                return Err(Error::Usage(format!("check step ratio {ratio}: must lie in (0, 1)")));
+            }
+        }
         let system = settings.system()?;
         // Fail now, on the calling thread, rather than in every worker.
         let objective = WalkingObjective { settings, system };
@@ -75,7 +92,11 @@ impl WalkingObjective {
     pub fn evaluator(&self) -> Result<WalkingEvaluator, Error> {
         let names = monolithic::controller_parameter_names();
         if self.settings.in_process {
-            Ok(WalkingEvaluator::new(&self.system, monolithic::walking_slaves(), names)?)
+            Ok(WalkingEvaluator::new(
+                &self.system,
+                monolithic::walking_slaves(),
+                names,
+            )?)
         } else {
             WalkingEvaluator::from_fmus(&self.system, names)
         }
@@ -114,18 +135,97 @@ impl pso::Objective for WalkingObjective {
     }
 
     fn evaluate(&self, worker: &mut WalkingEvaluator, x: &[f64]) -> pso::Evaluation {
-        match worker.evaluate(x) {
-            Ok(outcome) => {
-                let m = outcome.metrics;
-                let completed = f64::from(u8::from(outcome.stop == crate::scoring::StopReason::Completed));
-                pso::Evaluation::new(
-                    outcome.fitness,
-                    vec![m.time, m.distance, m.torque_active, m.mean_speed(), completed],
-                )
+        let step = self.settings.step;
+        let nominal = run_at(worker, x, step);
+        match self.settings.check_step_ratio {
+            None => nominal,
+            Some(ratio) => {
+                let check = run_at(worker, x, step * ratio);
+                worker.master_mut().set_step_size(step);
+                worse(nominal, check)
             }
-            // A parameter set the controller refuses (or a slave that cannot be reset)
-            // ranks worst; the optimiser carries on.
-            Err(_) => pso::Evaluation::new(f64::NAN, vec![f64::NAN; METRIC_NAMES.len()]),
+        }
+    }
+}
+
+/// The worse of two evaluations by fitness (a NaN fitness, a refused run, is worst); the
+/// first on a tie.
+fn worse(a: pso::Evaluation, b: pso::Evaluation) -> pso::Evaluation {
+    if b.fitness.is_nan() || b.fitness < a.fitness {
+        b
+    } else {
+        a
+    }
+}
+
+/// One scored walking run of `x` at communication step `step` (s).
+fn run_at(worker: &mut WalkingEvaluator, x: &[f64], step: f64) -> pso::Evaluation {
+    worker.master_mut().set_step_size(step);
+    match worker.evaluate(x) {
+        Ok(outcome) => {
+            let m = outcome.metrics;
+            let completed = f64::from(u8::from(outcome.stop == crate::scoring::StopReason::Completed));
+            pso::Evaluation::new(
+                outcome.fitness,
+                vec![m.time, m.distance, m.torque_active, m.mean_speed(), completed],
+            )
+        }
+        // A parameter set the controller refuses (or a slave that cannot be reset)
+        // ranks worst; the optimiser carries on.
+        Err(_) => pso::Evaluation::new(f64::NAN, vec![f64::NAN; METRIC_NAMES.len()]),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use pso::Objective;
+
+    fn settings(check_step_ratio: Option<f64>) -> ObjectiveSettings {
+        ObjectiveSettings {
+            fitness: FitnessKind::Eq10,
+            in_process: true,
+            fmu_dir: PathBuf::from("unused"),
+            step: 1e-3,
+            stop_time: 1.0,
+            check_step_ratio,
+        }
+    }
+
+    /// With a check step the score is the worse of the run at h and the run at ratio·h, each
+    /// the same as a single-run objective at that step; the worker is left at h.
+    #[test]
+    fn checked_score_is_the_worse_of_the_two_steps() {
+        let x = monolithic::default_controller_parameters();
+        let checked = WalkingObjective::new(settings(Some(0.9))).expect("objective");
+        let mut worker = checked.new_worker().expect("worker");
+        let score = checked.evaluate(&mut worker, &x);
+        assert_eq!(worker.master_mut().step_size(), 1e-3);
+
+        let single = WalkingObjective::new(settings(None)).expect("objective");
+        let mut other = single.new_worker().expect("worker");
+        let at_h = single.evaluate(&mut other, &x);
+        let at_check = run_at(&mut other, &x, 1e-3 * 0.9);
+        assert_ne!(at_h.fitness, at_check.fitness, "the two steps should score differently");
+        let expected = if at_check.fitness < at_h.fitness { &at_check } else { &at_h };
+        assert_eq!(score.fitness, expected.fitness);
+        assert_eq!(score.metrics, expected.metrics);
+    }
+
+    #[test]
+    fn worse_ranks_nan_last_and_keeps_the_first_on_ties() {
+        let e = |f: f64, m: f64| pso::Evaluation::new(f, vec![m]);
+        assert_eq!(worse(e(2.0, 0.0), e(1.0, 1.0)).metrics, vec![1.0]);
+        assert_eq!(worse(e(1.0, 0.0), e(2.0, 1.0)).metrics, vec![0.0]);
+        assert_eq!(worse(e(1.0, 0.0), e(1.0, 1.0)).metrics, vec![0.0]);
+        assert!(worse(e(1.0, 0.0), e(f64::NAN, 1.0)).fitness.is_nan());
+        assert!(worse(e(f64::NAN, 0.0), e(1.0, 1.0)).fitness.is_nan());
+    }
+
+    #[test]
+    fn a_check_ratio_outside_zero_one_is_refused() {
+        for ratio in [0.0, 1.0, 1.5, -0.1, f64::NAN] {
+            assert!(WalkingObjective::new(settings(Some(ratio))).is_err(), "{ratio}");
         }
     }
 }

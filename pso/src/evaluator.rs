@@ -3,20 +3,36 @@
 //! `threads` worker threads are started once per run inside a
 //! `std::thread::scope`. Each creates its [`Objective::Worker`] on itself and
 //! keeps it until the run ends, so workers may hold `!Send` resources. For a
-//! batch, every thread receives the same shared batch and claims particle
-//! indices from an atomic counter until none are left; results go back over a
-//! channel tagged with their particle index and are placed by index, so the
-//! outcome does not depend on which thread evaluated what.
+//! batch, every thread receives the same shared batch and claims particles
+//! from an atomic counter over the batch's hand-out order until none are left;
+//! results go back over a channel tagged with their particle index and are
+//! placed by index, so the outcome does not depend on which thread evaluated
+//! what, nor in which order.
 //!
-//! With `threads == 1` the worker lives on the calling thread and no thread is
-//! started.
+//! # Longest first
+//!
+//! Iterations are synchronous: the swarm update waits for the slowest thread
+//! of the batch, and evaluations differ widely in cost (a gait that falls
+//! after 0.5 s against one that walks the full 10 s). Handed out in index
+//! order, a long evaluation claimed last leaves the other cores idle until it
+//! ends. The batch is therefore handed out longest first (LPT, Graham's
+//! list-scheduling rule for exactly this problem: with exact costs its
+//! makespan is within 4/3 of the optimum), the expected cost of a particle
+//! being the wall time of its previous evaluation. A particle moves between
+//! iterations but mostly keeps its kind of gait, so the previous time is a
+//! cheap, usually good, estimate. The first batch, and any batch after a
+//! change of swarm size, goes in index order. The order affects only timing,
+//! never results.
+//!
+//! With `threads == 1` the worker lives on the calling thread, evaluates in
+//! index order and no thread is started (there is no barrier to balance).
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender};
 use std::sync::Arc;
 use std::thread::Scope;
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use crate::error::{PsoError, Result};
 use crate::objective::{Evaluation, Objective};
@@ -35,12 +51,23 @@ pub(crate) enum BatchOutcome {
 struct Batch {
     id: u64,
     positions: Vec<Vec<f64>>,
+    /// Particle indices in hand-out order (longest expected evaluation first).
+    order: Vec<usize>,
+    /// Next slot of `order` to claim.
     next: AtomicUsize,
     abandon: AtomicBool,
 }
 
-/// (batch id, particle, evaluation or panic message)
-type Reply = (u64, usize, std::result::Result<Evaluation, String>);
+/// One evaluated particle, sent back by a worker thread.
+struct Reply {
+    batch: u64,
+    particle: usize,
+    /// The evaluation, or the panic message of `Objective::evaluate`.
+    evaluation: std::result::Result<Evaluation, String>,
+    /// Wall time of the evaluation on the worker: the particle's expected cost
+    /// in the next batch.
+    elapsed: Duration,
+}
 
 type StartReport = std::result::Result<(), PsoError>;
 
@@ -58,6 +85,8 @@ enum Mode<'a, O: Objective> {
         batches: Vec<Sender<Arc<Batch>>>,
         replies: Receiver<Reply>,
         next_id: u64,
+        /// Wall time of each particle's last evaluation (zero: not measured yet).
+        last_cost: Vec<Duration>,
     },
 }
 
@@ -112,6 +141,7 @@ impl<'a, O: Objective> Evaluator<'a, O> {
                 batches,
                 replies,
                 next_id: 0,
+                last_cost: Vec::new(),
             },
             stop,
         })
@@ -150,11 +180,16 @@ impl<'a, O: Objective> Evaluator<'a, O> {
                 batches,
                 replies,
                 next_id,
+                last_cost,
             } => {
                 *next_id += 1;
+                if last_cost.len() != positions.len() {
+                    *last_cost = vec![Duration::ZERO; positions.len()];
+                }
                 let batch = Arc::new(Batch {
                     id: *next_id,
                     positions: positions.to_vec(),
+                    order: longest_first(last_cost),
                     next: AtomicUsize::new(0),
                     abandon: AtomicBool::new(false),
                 });
@@ -173,13 +208,16 @@ impl<'a, O: Objective> Evaluator<'a, O> {
                         return Ok(BatchOutcome::Stopped);
                     }
                     match replies.recv_timeout(STOP_POLL) {
-                        Ok((id, particle, reply)) if id == batch.id => match reply {
+                        Ok(reply) if reply.batch == batch.id => match reply.evaluation {
                             Ok(e) => {
+                                let particle = reply.particle;
+                                last_cost[particle] = reply.elapsed;
                                 if results[particle].replace(e).is_none() {
                                     remaining -= 1;
                                 }
                             }
                             Err(message) => {
+                                let particle = reply.particle;
                                 batch.abandon.store(true, Ordering::Relaxed);
                                 return Err(PsoError::EvaluationPanicked { particle, message });
                             }
@@ -198,6 +236,14 @@ impl<'a, O: Objective> Evaluator<'a, O> {
             }
         }
     }
+}
+
+/// Particle indices by decreasing expected cost; equal costs (e.g. all zero
+/// before the first batch) keep index order, as the sort is stable.
+fn longest_first(cost: &[Duration]) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..cost.len()).collect();
+    order.sort_by(|&a, &b| cost[b].cmp(&cost[a]));
+    order
 }
 
 fn create_worker<O: Objective>(objective: &O, index: usize) -> Result<O::Worker> {
@@ -244,13 +290,22 @@ fn worker_loop<O: Objective>(
             {
                 break;
             }
-            let particle = batch.next.fetch_add(1, Ordering::Relaxed);
-            let Some(x) = batch.positions.get(particle) else {
+            let slot = batch.next.fetch_add(1, Ordering::Relaxed);
+            let Some(&particle) = batch.order.get(slot) else {
                 break;
             };
-            let reply = catch_unwind(AssertUnwindSafe(|| objective.evaluate(&mut worker, x)))
+            // `order` is a permutation of the batch's particle indices.
+            let x = &batch.positions[particle];
+            let started = Instant::now();
+            let evaluation = catch_unwind(AssertUnwindSafe(|| objective.evaluate(&mut worker, x)))
                 .map_err(|payload| panic_message(payload.as_ref()));
-            if replies.send((batch.id, particle, reply)).is_err() {
+            let reply = Reply {
+                batch: batch.id,
+                particle,
+                evaluation,
+                elapsed: started.elapsed(),
+            };
+            if replies.send(reply).is_err() {
                 return;
             }
         }
@@ -264,5 +319,84 @@ fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
         s.clone()
     } else {
         "non-string panic payload".to_string()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::convert::Infallible;
+    use std::sync::Mutex;
+
+    #[test]
+    fn longest_first_sorts_by_decreasing_cost_and_keeps_ties_in_index_order() {
+        let ms = Duration::from_millis;
+        assert_eq!(longest_first(&[ms(0); 4]), vec![0, 1, 2, 3]);
+        assert_eq!(
+            longest_first(&[ms(1), ms(5), ms(1), ms(9), ms(5)]),
+            vec![3, 1, 4, 0, 2]
+        );
+        assert!(longest_first(&[]).is_empty());
+    }
+
+    /// Sleeps `COST_MS[x[0]]` ms and records which particle started when.
+    struct Timed {
+        started: Mutex<Vec<usize>>,
+    }
+
+    /// Evaluation cost (ms) of each particle: two long ones among cheap ones.
+    const COST_MS: [u64; 6] = [1, 1, 60, 1, 40, 1];
+
+    impl Objective for Timed {
+        type Worker = ();
+        type Error = Infallible;
+        fn bounds(&self) -> Vec<(f64, f64)> {
+            vec![(0.0, COST_MS.len() as f64)]
+        }
+        fn new_worker(&self) -> std::result::Result<(), Infallible> {
+            Ok(())
+        }
+        fn evaluate(&self, _: &mut (), x: &[f64]) -> Evaluation {
+            let particle = x[0] as usize;
+            self.started.lock().unwrap().push(particle);
+            std::thread::sleep(Duration::from_millis(COST_MS[particle]));
+            Evaluation::fitness_only(x[0] * 2.0)
+        }
+    }
+
+    fn batch_results(outcome: BatchOutcome) -> Vec<f64> {
+        match outcome {
+            BatchOutcome::Done(e) => e.iter().map(|e| e.fitness).collect(),
+            BatchOutcome::Stopped => panic!("no stop flag was given"),
+        }
+    }
+
+    #[test]
+    fn second_batch_starts_with_the_particles_that_took_longest() {
+        let objective = Timed {
+            started: Mutex::new(Vec::new()),
+        };
+        let positions: Vec<Vec<f64>> = (0..COST_MS.len()).map(|i| vec![i as f64]).collect();
+        let expected: Vec<f64> = (0..COST_MS.len()).map(|i| i as f64 * 2.0).collect();
+        std::thread::scope(|scope| {
+            let mut evaluator = Evaluator::start(scope, &objective, 2, None).unwrap();
+            // Nothing measured yet: index order, which starts the long particles late.
+            assert_eq!(
+                batch_results(evaluator.evaluate(&positions).unwrap()),
+                expected
+            );
+            objective.started.lock().unwrap().clear();
+
+            assert_eq!(
+                batch_results(evaluator.evaluate(&positions).unwrap()),
+                expected
+            );
+            // The two long particles (2: 60 ms, 4: 40 ms) are claimed before any
+            // cheap one; results stay in particle order.
+            let mut first: Vec<usize> = objective.started.lock().unwrap().drain(..).collect();
+            first.truncate(2);
+            first.sort_unstable();
+            assert_eq!(first, vec![2, 4]);
+        });
     }
 }
