@@ -38,7 +38,7 @@ pub const HISTORY_FIXED_COLUMNS: [&str; 5] = [
     "evaluations",
     "best_fitness",
     "mean_fitness",
-    "mean_speed",
+    "mean_velocity_norm",
 ];
 
 /// Contents of `config.json`: everything needed to restart or resume the run.

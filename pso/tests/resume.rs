@@ -224,7 +224,7 @@ fn run_files_have_the_documented_content() {
     let mut lines = history.lines();
     assert_eq!(
         lines.next().unwrap(),
-        "iteration,evaluations,best_fitness,mean_fitness,mean_speed,value_max,value_mean"
+        "iteration,evaluations,best_fitness,mean_fitness,mean_velocity_norm,value_max,value_mean"
     );
     let rows: Vec<Vec<f64>> = lines
         .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
