@@ -67,32 +67,64 @@ fn bench(c: &mut Criterion) {
     group.finish();
 }
 
-/// Median wall time (s) of `runs` evaluations, and the simulated time (s) of one.
-fn timing(evaluator: &mut WalkingEvaluator, params: &[f64], runs: usize) -> (f64, f64) {
-    let simulated = evaluator.evaluate(params).expect("run").metrics.time;
-    let mut times: Vec<f64> = (0..runs)
-        .map(|_| {
-            let start = Instant::now();
-            let outcome = evaluator.evaluate(params).expect("run");
-            std::hint::black_box(outcome);
-            start.elapsed().as_secs_f64()
-        })
-        .collect();
-    times.sort_by(f64::total_cmp);
-    (times[runs / 2], simulated)
+/// Wall time (s) of one evaluation.
+fn time_one(evaluator: &mut WalkingEvaluator, params: &[f64]) -> f64 {
+    let start = Instant::now();
+    let outcome = evaluator.evaluate(params).expect("run");
+    std::hint::black_box(outcome);
+    start.elapsed().as_secs_f64()
 }
 
+fn median(mut values: Vec<f64>) -> f64 {
+    values.sort_by(f64::total_cmp);
+    values[values.len() / 2]
+}
+
+/// Number of interleaved (in process, FMI) pairs in the summary.
+const PAIRS: usize = 40;
+
+/// The summary: the two paths timed in interleaved pairs, so that a change of the machine's
+/// speed (this one is a shared virtual machine whose speed drifts by tens of percent within
+/// seconds) hits both alike. Reports the fastest and the median evaluation of each path, and
+/// the overhead as the median of the per-pair ratios.
 fn summary() {
     let mut core = in_process_evaluator();
     let mut fmi = fmi_evaluator();
     for (label, params) in cases() {
-        let (core_wall, simulated) = timing(&mut core, &params, 15);
-        println!("\nsummary (median of 15, one core): {label}, {simulated:.3} s of the 10 s run simulated");
-        println!("  in process:  {:.3} ms per evaluation, real-time factor {:.0}x", core_wall * 1e3, simulated / core_wall);
-        if let Some(fmi) = fmi.as_mut() {
-            let (fmi_wall, fmi_simulated) = timing(fmi, &params, 15);
-            println!("  through FMI: {:.3} ms per evaluation, real-time factor {:.0}x", fmi_wall * 1e3, fmi_simulated / fmi_wall);
-            println!("  FMI overhead: {:+.1} %", (fmi_wall / core_wall - 1.0) * 100.0);
+        let simulated = core.evaluate(&params).expect("run").metrics.time;
+        println!("\nsummary ({PAIRS} interleaved pairs, one core): {label}, {simulated:.3} s of the 10 s run simulated");
+        let report = |path: &str, times: &[f64]| {
+            let (best, typical) = (times.iter().copied().fold(f64::INFINITY, f64::min), median(times.to_vec()));
+            println!(
+                "  {path}: fastest {:.3} ms ({:.0}x real time), median {:.3} ms ({:.0}x)",
+                best * 1e3,
+                simulated / best,
+                typical * 1e3,
+                simulated / typical
+            );
+        };
+        match fmi.as_mut() {
+            Some(fmi) => {
+                let (mut core_times, mut fmi_times) = (Vec::new(), Vec::new());
+                for _ in 0..PAIRS {
+                    core_times.push(time_one(&mut core, &params));
+                    fmi_times.push(time_one(fmi, &params));
+                }
+                report("in process ", &core_times);
+                report("through FMI", &fmi_times);
+                let ratios: Vec<f64> = fmi_times.iter().zip(&core_times).map(|(f, c)| f / c).collect();
+                let fastest_ratio = fmi_times.iter().copied().fold(f64::INFINITY, f64::min)
+                    / core_times.iter().copied().fold(f64::INFINITY, f64::min);
+                println!(
+                    "  FMI overhead: {:+.1} % (median of pair ratios), {:+.1} % (fastest against fastest)",
+                    (median(ratios) - 1.0) * 100.0,
+                    (fastest_ratio - 1.0) * 100.0
+                );
+            }
+            None => {
+                let times: Vec<f64> = (0..PAIRS).map(|_| time_one(&mut core, &params)).collect();
+                report("in process ", &times);
+            }
         }
     }
 }
