@@ -446,9 +446,10 @@ impl Body {
         out.back_angle = s.q[dof::BACK];
     }
 
-    /// Computes one group of derived outputs into `out`, leaving the others untouched; each
-    /// group runs only the part of the pipeline it needs (none runs the solve), so a master that
-    /// reads, say, only the ground forces pays for kinematics and contact alone. The values are
+    /// Computes one group of derived outputs into `out`, leaving the others untouched. Both
+    /// groups start from the state-only stages (kinematics, joint and ground forces), which the
+    /// next step's first stage reuses, so reading them costs little more than the group's own
+    /// arithmetic (the energies add the mass matrix); none runs the solve. The values are
     /// bit-identical to those of [`Body::outputs`].
     pub fn derived_outputs(&mut self, group: OutputGroup, out: &mut Outputs) {
         self.keep_state_forces();
