@@ -92,7 +92,7 @@ pub fn exp_n<const N: usize>(x: [f64; N]) -> [f64; N] {
     let mut out = [0.0; N];
     let mut in_range = true;
     for i in 0..N {
-        in_range &= x[i] > -708.0 && x[i] < 709.0;
+        in_range &= (x[i] > -708.0) & (x[i] < 709.0);
         // Clamped so that 2^k stays a normal double; out-of-range elements are redone below.
         let v = x[i].clamp(-708.0, 709.0);
         let shifted = v * std::f64::consts::LOG2_E + SHIFTER;

@@ -204,11 +204,12 @@ impl Body {
         }
         let saved = self.state;
         let dt = self.model.params.solver.step;
-        // Whole steps, tolerant of h/dt landing a rounding error below an integer.
+        // Whole steps, tolerant of h/dt landing a rounding error below an integer. The ratio
+        // is positive, so truncation is the floor (without a libm call on the baseline path).
         let ratio = h / dt;
-        let whole = (ratio + 1e-9).floor();
+        let count = (ratio + 1e-9) as u64;
+        let whole = count as f64;
         let rest = h - whole * dt;
-        let count = whole as u64;
         // The first stage may start from the forces kept when outputs were read at this state.
         let mut kept = self.stage_one.at(&self.state).is_some();
         for _ in 0..count {
