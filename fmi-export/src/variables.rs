@@ -65,8 +65,9 @@ impl<M, T> Access<M, T> {
 
 /// A field of type `T` stored inline in `M` (no pointer between them), by its byte offset.
 /// Built only by [`field!`](crate::field), which takes the offset from `core::mem::offset_of!`
-/// (struct fields only: the compiler refuses a path through an enum, a `Box` or a `Vec`) and
-/// checks array indices against the array's length.
+/// (struct fields only: the compiler refuses a path through an enum, a `Box` or a `Vec`),
+/// checks array indices against the array's length, and takes a reference to the field for
+/// its type (so the compiler also refuses an unaligned field of a `#[repr(packed)]` struct).
 pub struct Field<M, T> {
     offset: usize,
     _types: std::marker::PhantomData<fn(&M) -> &T>,
@@ -359,5 +360,45 @@ impl<M> Variable<M> {
     pub fn has_start(&self) -> bool {
         self.causality == Causality::Input
             || matches!(self.effective_initial(), Some(Initial::Exact | Initial::Approx))
+    }
+}
+
+#[cfg(test)]
+mod field_tests {
+    struct Inner {
+        torque: [f64; 6],
+        flag: bool,
+    }
+
+    struct Model {
+        count: i32,
+        gain: f64,
+        inner: Inner,
+    }
+
+    fn model() -> Model {
+        Model { count: 3, gain: 1.5, inner: Inner { torque: [0.0; 6], flag: false } }
+    }
+
+    #[test]
+    fn fields_read_and_write_the_named_value() {
+        let mut m = model();
+        let gain = crate::field!(Model, gain);
+        let count = crate::field!(Model, count);
+        let flag = crate::field!(Model, inner.flag);
+        let torques: Vec<_> = (0..6).map(|j| crate::field!(Model, inner.torque[j])).collect();
+        for (j, torque) in torques.iter().enumerate() {
+            *torque.get_mut(&mut m) = j as f64 + 0.5;
+        }
+        *flag.get_mut(&mut m) = true;
+        *count.get_mut(&mut m) += 1;
+        assert_eq!(m.inner.torque, [0.5, 1.5, 2.5, 3.5, 4.5, 5.5]);
+        assert_eq!((*gain.get(&m), m.count, m.inner.flag), (1.5, 4, true));
+    }
+
+    #[test]
+    #[should_panic(expected = "out of bounds")]
+    fn an_index_past_the_array_is_refused() {
+        let _ = crate::field!(Model, inner.torque[6]);
     }
 }
