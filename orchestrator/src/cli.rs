@@ -162,9 +162,11 @@ pub fn run_optimize(args: OptimizeArgs) -> Result<(), Error> {
                 stop_time: args.stop_time,
                 check_step_ratio: args.check.ratio(),
             };
+            // The objective first: bad settings leave no empty run directory behind.
+            let objective = WalkingObjective::new(settings)?;
             let run_dir = args.run_dir.clone().unwrap_or_else(default_run_dir);
             let dir = pso::RunDir::create(&run_dir).map_err(pso_error)?;
-            (WalkingObjective::new(settings)?, dir, false)
+            (objective, dir, false)
         }
     };
     let run_path = dir.path().to_owned();

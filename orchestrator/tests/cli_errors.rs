@@ -128,3 +128,19 @@ fn command_line_mistake_exits_2() {
     let (code, _) = run(&["simulate", "--step", "fast"]);
     assert_eq!(code, Some(2));
 }
+
+/// A check-step ratio outside (0, 1) is refused before anything runs, and leaves no run
+/// directory behind.
+#[test]
+fn bad_check_step_ratio() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    for ratio in ["1.5", "0", "NaN"] {
+        let run_dir = dir.path().join(format!("run-{ratio}"));
+        let run_dir_arg = run_dir.to_string_lossy().into_owned();
+        let args = ["optimize", "--in-process", "--quiet", "--particles", "4", "--iterations", "1"];
+        let mut args: Vec<&str> = args.to_vec();
+        args.extend(["--check-step", ratio, "--run-dir", &run_dir_arg]);
+        assert_fails_with(&args, &["check step ratio", "(0, 1)"]);
+        assert!(!run_dir.exists(), "{} was created", run_dir.display());
+    }
+}
