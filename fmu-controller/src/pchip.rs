@@ -59,6 +59,20 @@ pub enum PchipError {
     },
 }
 
+/// One window of a curve as numbers (see [`PeriodicPchip::window`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct WindowCoefficients {
+    pub from: f64,
+    pub end: f64,
+    pub origin: f64,
+    pub value: f64,
+    pub slope: f64,
+    pub c2: f64,
+    pub c3: f64,
+    pub lower: f64,
+    pub upper: f64,
+}
+
 /// One interval `[phase, phase + width]` of the curve: `y(phase + t) = value + t·(slope + t·(c2 + t·c3))`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 struct Segment {
@@ -255,6 +269,25 @@ impl PeriodicPchip {
     pub fn value_and_derivative(&self, phase: f64) -> (f64, f64) {
         let (window, t) = self.locate(phase);
         self.windows[window].cubic.evaluate(t)
+    }
+
+    /// The window `hint` (see [`Self::value_and_derivative_near`]) as plain numbers, for
+    /// callers that evaluate many curves in one vectorised loop: within `from ≤ φ < end`,
+    /// with `t = φ − origin`, the curve is
+    /// `clamp(value + t·(slope + t·(c2 + t·c3)), lower, upper)` and its derivative
+    /// `slope + t·(2·c2 + 3·t·c3)`, exactly what [`Self::value_and_derivative_near`] computes.
+    pub fn window(&self, hint: usize) -> Option<WindowCoefficients> {
+        self.windows.get(hint).map(|w| WindowCoefficients {
+            from: w.from,
+            end: w.end,
+            origin: w.origin,
+            value: w.cubic.value,
+            slope: w.cubic.slope,
+            c2: w.cubic.c2,
+            c3: w.cubic.c3,
+            lower: w.cubic.lower,
+            upper: w.cubic.upper,
+        })
     }
 
     /// As [`Self::value_and_derivative`], bit for bit, but first tries interval `hint` and
