@@ -45,15 +45,21 @@ pub fn hunt_crossley_damping(restitution: f64, reference_velocity: f64) -> f64 {
 /// Normal force (N) of one contact point: `max(0, k·δ³·(1 + c·δ̇))` for depth `δ > 0`, else 0.
 #[inline(always)]
 pub fn normal_force(stiffness: f64, damping: f64, depth: f64, depth_rate: f64) -> f64 {
-    if depth <= 0.0 {
-        return 0.0;
-    }
+    // Both sides computed, then chosen: a select, not a branch (see `friction_force`).
     let elastic = stiffness * depth * depth * depth;
-    (elastic * (1.0 + damping * depth_rate)).max(0.0)
+    let pressed = (elastic * (1.0 + damping * depth_rate)).max(0.0);
+    if depth <= 0.0 {
+        0.0
+    } else {
+        pressed
+    }
 }
 
 /// Friction force (N) of the bristle tying a point at `x` (velocity `vx`) to its `anchor`,
-/// limited to `±limit = ±μ·F_n`.
+/// limited to `±limit = ±μ·F_n`. The limit is applied as `clamp` does it, by two
+/// comparisons, but without `clamp`'s panic on a NaN limit (a diverging state is caught by
+/// the step instead) and so without a branch: the dynamics evaluate the four contact points
+/// side by side.
 #[inline(always)]
 pub fn friction_force(
     stiffness: f64,
@@ -63,7 +69,13 @@ pub fn friction_force(
     anchor: f64,
     limit: f64,
 ) -> f64 {
-    (-stiffness * (x - anchor) - damping * vx).clamp(-limit, limit)
+    let spring = -stiffness * (x - anchor) - damping * vx;
+    let spring = if spring < -limit { -limit } else { spring };
+    if spring > limit {
+        limit
+    } else {
+        spring
+    }
 }
 
 /// Slides the `anchor` so that the bristle spring alone does not exceed `limit` (the
@@ -72,12 +84,12 @@ pub fn friction_force(
 #[inline(always)]
 pub fn slide_anchor(stiffness: f64, x: f64, anchor: f64, limit: f64) -> f64 {
     let stretch = x - anchor;
+    // Both sides computed, then chosen (see `friction_force`).
+    let slid = if stiffness > 0.0 { x - stretch.signum() * limit / stiffness } else { x };
     if stiffness * stretch.abs() <= limit {
         anchor
-    } else if stiffness > 0.0 {
-        x - stretch.signum() * limit / stiffness
     } else {
-        x
+        slid
     }
 }
 

@@ -385,32 +385,44 @@ pub fn contact_forces(
 ) -> [ContactForce; NC] {
     let c = &model.params.contact;
     let ground = model.params.ground_height;
-    let mut out = [ContactForce::default(); NC];
-    for (i, force) in out.iter_mut().enumerate() {
+    // The four points as lanes: positions and velocities first, then the contact laws of
+    // `crate::contact` for every point, with no early exit per point (the laws are written
+    // without branches the compiler cannot turn into selects), so that the four points run
+    // side by side. A point above the ground gets no force and, with `slide`, its anchor
+    // right under it.
+    let mut px = [0.0; NC];
+    let mut py = [0.0; NC];
+    let mut vx = [0.0; NC];
+    let mut vy = [0.0; NC];
+    for i in 0..NC {
         let (leg, point) = (i / 2, i % 2);
         let p = kin.contact_position(leg, point);
-        let depth = ground - p.y;
-        if depth <= 0.0 {
-            if slide {
-                anchors[i] = p.x;
-            }
-            continue;
-        }
         let v = kin.contact_velocity(leg, point);
-        let normal = normal_force(c.stiffness, model.contact_damping, depth, -v.y);
-        let limit = c.friction * normal;
+        (px[i], py[i], vx[i], vy[i]) = (p.x, p.y, v.x, v.y);
+    }
+    let mut out = [ContactForce::default(); NC];
+    // In the air (the swing, a flight phase): no force, anchors under the points.
+    if py.iter().all(|&y| ground - y <= 0.0) {
         if slide {
-            anchors[i] = slide_anchor(c.tangential_stiffness, p.x, anchors[i], limit);
+            *anchors = px;
         }
-        *force = ContactForce {
-            tangential: friction_force(
-                c.tangential_stiffness,
-                c.tangential_damping,
-                p.x,
-                v.x,
-                anchors[i],
-                limit,
-            ),
+        return out;
+    }
+    let (k, damping, mu) = (c.stiffness, model.contact_damping, c.friction);
+    let (kt, ct) = (c.tangential_stiffness, c.tangential_damping);
+    for i in 0..NC {
+        let depth = ground - py[i];
+        // `!(depth <= 0)`: a NaN depth goes on, as `normal_force` lets it.
+        let touching = !(depth <= 0.0);
+        let normal = normal_force(k, damping, depth, -vy[i]);
+        let limit = mu * normal;
+        if slide {
+            let slid = slide_anchor(kt, px[i], anchors[i], limit);
+            anchors[i] = if touching { slid } else { px[i] };
+        }
+        let tangential = friction_force(kt, ct, px[i], vx[i], anchors[i], limit);
+        out[i] = ContactForce {
+            tangential: if touching { tangential } else { 0.0 },
             normal,
         };
     }
