@@ -412,8 +412,9 @@ pub fn contact_forces(
     let (kt, ct) = (c.tangential_stiffness, c.tangential_damping);
     for i in 0..NC {
         let depth = ground - py[i];
-        // `!(depth <= 0)`: a NaN depth goes on, as `normal_force` lets it.
-        let touching = !(depth <= 0.0);
+        // Not `depth > 0`: a NaN depth goes on (to a NaN force the step refuses), as
+        // `normal_force` lets it.
+        let touching = depth.is_nan() || depth > 0.0;
         let normal = normal_force(k, damping, depth, -vy[i]);
         let limit = mu * normal;
         if slide {
