@@ -241,7 +241,7 @@ impl CurveLanes {
         let l = self;
         // The slices are handed to a function of their own, where the compiler knows they
         // do not overlap (which it cannot know of the fields of one struct): that is what lets
-        // it vectorise the loop.
+        // it vectorise the loop. The baseline path inlines it with that knowledge kept.
         let (value, slope, signals) = (&mut l.value[..n], &mut l.slope[..n], &mut signals[..n]);
         let (origin, c0, c1, c2) = (&l.origin[..n], &l.c0[..n], &l.c1[..n], &l.c2[..n]);
         let (c3, lower, upper) = (&l.c3[..n], &l.lower[..n], &l.upper[..n]);
@@ -251,7 +251,7 @@ impl CurveLanes {
             unsafe { advance_lanes_avx2(phase, decay, value, slope, signals, origin, c0, c1, c2, c3, lower, upper) };
             return;
         }
-        advance_lanes_baseline(phase, decay, value, slope, signals, origin, c0, c1, c2, c3, lower, upper);
+        advance_lanes(phase, decay, value, slope, signals, origin, c0, c1, c2, c3, lower, upper);
     }
 }
 
@@ -260,26 +260,6 @@ impl CurveLanes {
 #[target_feature(enable = "avx2")]
 #[allow(clippy::too_many_arguments)]
 fn advance_lanes_avx2(
-    phase: f64,
-    decay: f64,
-    value: &mut [f64],
-    slope: &mut [f64],
-    signals: &mut [f64],
-    origin: &[f64],
-    c0: &[f64],
-    c1: &[f64],
-    c2: &[f64],
-    c3: &[f64],
-    lower: &[f64],
-    upper: &[f64],
-) {
-    advance_lanes(phase, decay, value, slope, signals, origin, c0, c1, c2, c3, lower, upper);
-}
-
-/// [`advance_lanes`] on the x86-64 baseline (SSE2, two lanes).
-#[inline(never)]
-#[allow(clippy::too_many_arguments)]
-fn advance_lanes_baseline(
     phase: f64,
     decay: f64,
     value: &mut [f64],
@@ -762,7 +742,7 @@ mod tests {
                 let (mut v_b, mut s_b, mut y_b) = (value0.clone(), vec![0.0; n], signal0.clone());
                 // SAFETY: the CPU supports AVX2, checked above.
                 unsafe { advance_lanes_avx2(0.3, 0.97, &mut v_a, &mut s_a, &mut y_a, origin, c0, c1, c2, c3, lower, upper) };
-                advance_lanes_baseline(0.3, 0.97, &mut v_b, &mut s_b, &mut y_b, origin, c0, c1, c2, c3, lower, upper);
+                advance_lanes(0.3, 0.97, &mut v_b, &mut s_b, &mut y_b, origin, c0, c1, c2, c3, lower, upper);
                 let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
                 assert_eq!(bits(&v_a), bits(&v_b), "values, n = {n}");
                 assert_eq!(bits(&s_a), bits(&s_b), "slopes, n = {n}");
