@@ -11,33 +11,15 @@ mod common;
 
 use std::hint::black_box;
 
-use common::{vr, Fmu, JOINTS};
+use common::{state_vrs, torque_vrs, vr, Fmu};
 use criterion::{criterion_group, criterion_main, Criterion};
 use body::BodyFmu;
 use fmi_export::types::fmi2Status;
 use fmi_export::{Causality, FmiType, FmuModel};
 use fmu_body::scenario;
 
-fn start(s: &scenario::Scenario) -> Fmu {
-    let fmu = Fmu::instantiate();
-    fmu.enter_initialization();
-    for (j, joint) in JOINTS.iter().enumerate() {
-        fmu.set(&format!("{joint}.angle0"), s.q0[3 + j]);
-    }
-    fmu.set("pelvis.y0", s.q0[1]);
-    fmu.set("ground.height", s.params.ground_height);
-    fmu.set_bool("trunk_fixed", s.params.trunk_fixed);
-    assert_eq!(fmu.exit_initialization(), fmi2Status::fmi2OK);
-    fmu
-}
-
 fn communication_step(c: &mut Criterion) {
-    let torque_vrs: Vec<u32> = JOINTS.iter().map(|j| vr(&format!("{j}.torque"))).collect();
-    let state_vrs: Vec<u32> = JOINTS
-        .iter()
-        .map(|j| vr(&format!("{j}.angle")))
-        .chain(JOINTS.iter().map(|j| vr(&format!("{j}.velocity"))))
-        .collect();
+    let (torque_vrs, state_vrs) = (torque_vrs(), state_vrs());
     let output_vrs: Vec<u32> = BodyFmu::variables()
         .iter()
         .filter(|v| v.fmi_type() == FmiType::Real && v.causality == Causality::Output)
@@ -49,7 +31,7 @@ fn communication_step(c: &mut Criterion) {
         ("standing", scenario::standing(), true, false),
         ("standing_all_outputs", scenario::standing(), true, true),
     ] {
-        let mut fmu = start(&s);
+        let mut fmu = Fmu::started(&s);
         let target: [f64; 6] = std::array::from_fn(|j| s.q0[3 + j]);
         let mut state = [0.0; 12];
         fmu.get_real(&state_vrs, &mut state);

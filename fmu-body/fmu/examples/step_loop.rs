@@ -10,7 +10,7 @@ mod common;
 
 use std::hint::black_box;
 
-use common::{vr, Fmu, JOINTS};
+use common::{state_vrs, torque_vrs, Fmu};
 use fmi_export::types::fmi2Status;
 use fmu_body::scenario;
 
@@ -19,24 +19,10 @@ fn main() {
     let steps: u64 = args.next().and_then(|a| a.parse().ok()).unwrap_or(100_000);
     let standing = args.next().as_deref() != Some("swing");
     let s = if standing { scenario::standing() } else { scenario::swing() };
-    let fmu = Fmu::instantiate();
-    fmu.enter_initialization();
-    for (j, joint) in JOINTS.iter().enumerate() {
-        fmu.set(&format!("{joint}.angle0"), s.q0[3 + j]);
-    }
-    fmu.set("pelvis.y0", s.q0[1]);
-    fmu.set("ground.height", s.params.ground_height);
-    fmu.set_bool("trunk_fixed", s.params.trunk_fixed);
-    assert_eq!(fmu.exit_initialization(), fmi2Status::fmi2OK);
-    let torque_vrs: Vec<u32> = JOINTS.iter().map(|j| vr(&format!("{j}.torque"))).collect();
-    let state_vrs: Vec<u32> = JOINTS
-        .iter()
-        .map(|j| vr(&format!("{j}.angle")))
-        .chain(JOINTS.iter().map(|j| vr(&format!("{j}.velocity"))))
-        .collect();
+    let mut fmu = Fmu::started(&s);
+    let (torque_vrs, state_vrs) = (torque_vrs(), state_vrs());
     let target: [f64; 6] = std::array::from_fn(|j| s.q0[3 + j]);
     let mut state = [0.0; 12];
-    let mut fmu = fmu;
     fmu.get_real(&state_vrs, &mut state);
     for _ in 0..steps {
         let torque = if standing {

@@ -2,7 +2,7 @@
 
 mod common;
 
-use common::{vr, Fmu, JOINTS};
+use common::{set_scenario, state_vrs, torque_vrs, vr, Fmu, JOINTS};
 use fmi_export::types::fmi2Status;
 use fmu_body::{scenario, Body, BodyModel, Outputs};
 
@@ -45,19 +45,6 @@ fn compare(fmu: &Fmu, o: &Outputs, tolerance: f64) {
 }
 
 /// Sets a scenario's start values through the FMU's parameters.
-fn set_scenario(fmu: &Fmu, s: &scenario::Scenario) {
-    for (j, joint) in JOINTS.iter().enumerate() {
-        fmu.set(&format!("{joint}.angle0"), s.q0[3 + j]);
-        fmu.set(&format!("{joint}.velocity0"), s.qd0[3 + j]);
-    }
-    fmu.set("pelvis.x0", s.q0[0]);
-    fmu.set("pelvis.y0", s.q0[1]);
-    fmu.set("back.angle0", s.q0[2]);
-    fmu.set("ground.height", s.params.ground_height);
-    fmu.set_bool("trunk_fixed", s.params.trunk_fixed);
-    fmu.set_bool("stops.enabled", s.params.stops.enabled);
-}
-
 #[test]
 fn default_start_values_are_the_swing_and_match_the_core() {
     let s = scenario::swing();
@@ -105,12 +92,7 @@ fn standing_with_torque_inputs_matches_the_core() {
     params.solver.method = fmu_body::Method::Rk4;
     let mut core = Body::new(BodyModel::new(params).unwrap(), 0.0, s.q0, s.qd0);
     let target: [f64; 6] = std::array::from_fn(|j| s.q0[3 + j]);
-    let torque_vrs: Vec<u32> = JOINTS.iter().map(|j| vr(&format!("{j}.torque"))).collect();
-    let state_vrs: Vec<u32> = JOINTS
-        .iter()
-        .map(|j| vr(&format!("{j}.angle")))
-        .chain(JOINTS.iter().map(|j| vr(&format!("{j}.velocity"))))
-        .collect();
+    let (torque_vrs, state_vrs) = (torque_vrs(), state_vrs());
     let mut state = [0.0; 12];
     for _ in 0..1000 {
         assert_eq!(fmu.get_real(&state_vrs, &mut state), fmi2Status::fmi2OK);

@@ -31,6 +31,34 @@ pub fn vr(name: &str) -> u32 {
 
 pub const JOINTS: [&str; 6] = ["hip_l", "knee_l", "ankle_l", "hip_r", "knee_r", "ankle_r"];
 
+/// Value references of the six torque inputs, hip_l … ankle_r.
+pub fn torque_vrs() -> Vec<u32> {
+    JOINTS.iter().map(|j| vr(&format!("{j}.torque"))).collect()
+}
+
+/// Value references of the six joint angles, then the six joint velocities.
+pub fn state_vrs() -> Vec<u32> {
+    JOINTS
+        .iter()
+        .map(|j| vr(&format!("{j}.angle")))
+        .chain(JOINTS.iter().map(|j| vr(&format!("{j}.velocity"))))
+        .collect()
+}
+
+/// Sets the start values and switches of scenario `s` (in Initialization Mode).
+pub fn set_scenario(fmu: &Fmu, s: &fmu_body::scenario::Scenario) {
+    for (j, joint) in JOINTS.iter().enumerate() {
+        fmu.set(&format!("{joint}.angle0"), s.q0[3 + j]);
+        fmu.set(&format!("{joint}.velocity0"), s.qd0[3 + j]);
+    }
+    fmu.set("pelvis.x0", s.q0[0]);
+    fmu.set("pelvis.y0", s.q0[1]);
+    fmu.set("back.angle0", s.q0[2]);
+    fmu.set("ground.height", s.params.ground_height);
+    fmu.set_bool("trunk_fixed", s.params.trunk_fixed);
+    fmu.set_bool("stops.enabled", s.params.stops.enabled);
+}
+
 /// An instance of the body FMU.
 pub struct Fmu {
     pub c: fmi2Component,
@@ -38,6 +66,15 @@ pub struct Fmu {
 }
 
 impl Fmu {
+    /// An instance initialised with the start values of scenario `s`.
+    pub fn started(s: &fmu_body::scenario::Scenario) -> Fmu {
+        let fmu = Fmu::instantiate();
+        fmu.enter_initialization();
+        set_scenario(&fmu, s);
+        assert_eq!(fmu.exit_initialization(), fmi2Status::fmi2OK);
+        fmu
+    }
+
     pub fn instantiate() -> Fmu {
         let name = CString::new("body-test").unwrap();
         let guid = CString::new(fmi_export::guid::<BodyFmu>()).unwrap();
