@@ -2,120 +2,19 @@
 //! instantiate with the GUID, set the 72 knots, initialise, then set inputs, get outputs and
 //! step. The expected values come from the plain-Rust core, which must agree bit for bit.
 
-use std::ffi::CString;
+mod common;
+
+use common::{integer_vr, per_joint, real_vr, Fmu};
 use std::ptr;
 
-use controller::{
-    fmi2DoStep, fmi2EnterInitializationMode, fmi2ExitInitializationMode, fmi2FreeFMUstate,
-    fmi2FreeInstance, fmi2GetFMUstate, fmi2GetReal, fmi2Instantiate, fmi2SetFMUstate,
-    fmi2SetInteger, fmi2SetReal, fmi2SetupExperiment, ControllerFmu,
-};
+use controller::{fmi2FreeFMUstate, fmi2GetFMUstate, fmi2SetFMUstate, fmi2SetInteger, ControllerFmu};
 use fmi_export::types::fmi2Status::{fmi2Error, fmi2OK};
 use fmi_export::types::*;
-use fmi_export::{Accessor, FmuModel};
 use fmu_controller::cpg::Leg;
 use fmu_controller::params::{self, ControllerParams, PARAMETER_COUNT};
 use fmu_controller::{Controller, ControllerConfig, JOINT_NAMES};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-
-/// Value reference of a Real variable: its index among the Real variables of the table.
-fn real_vr(name: &str) -> u32 {
-    let reals = ControllerFmu::variables()
-        .iter()
-        .filter(|v| matches!(v.accessor, Accessor::Real(_)));
-    let index = reals
-        .enumerate()
-        .find(|(_, v)| v.name == name)
-        .map(|(i, _)| i);
-    u32::try_from(index.unwrap_or_else(|| panic!("no Real variable {name}"))).unwrap()
-}
-
-fn integer_vr(name: &str) -> u32 {
-    let integers = ControllerFmu::variables()
-        .iter()
-        .filter(|v| matches!(v.accessor, Accessor::Integer(_)));
-    let index = integers
-        .enumerate()
-        .find(|(_, v)| v.name == name)
-        .map(|(i, _)| i);
-    u32::try_from(index.unwrap_or_else(|| panic!("no Integer variable {name}"))).unwrap()
-}
-
-fn per_joint(suffix: &str) -> Vec<u32> {
-    JOINT_NAMES
-        .iter()
-        .map(|joint| real_vr(&format!("{joint}.{suffix}")))
-        .collect()
-}
-
-/// One instance, freed on drop.
-struct Fmu {
-    c: fmi2Component,
-}
-
-impl Fmu {
-    fn new() -> Fmu {
-        let name = CString::new("controller-test").unwrap();
-        let guid = CString::new(fmi_export::guid::<ControllerFmu>()).unwrap();
-        let functions = fmi2CallbackFunctions {
-            logger: None,
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: ptr::null_mut(),
-        };
-        let c = unsafe {
-            fmi2Instantiate(
-                name.as_ptr(),
-                fmi2Type::fmi2CoSimulation,
-                guid.as_ptr(),
-                ptr::null(),
-                &functions,
-                fmi2False,
-                fmi2False,
-            )
-        };
-        assert!(!c.is_null(), "fmi2Instantiate refused the controller");
-        let fmu = Fmu { c };
-        unsafe {
-            assert_eq!(
-                fmi2SetupExperiment(fmu.c, fmi2False, 0.0, 0.0, fmi2False, 0.0),
-                fmi2OK
-            );
-            assert_eq!(fmi2EnterInitializationMode(fmu.c), fmi2OK);
-        }
-        fmu
-    }
-
-    fn set(&self, vrs: &[u32], values: &[f64]) -> fmi2Status {
-        assert_eq!(vrs.len(), values.len());
-        unsafe { fmi2SetReal(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }
-    }
-
-    fn get(&self, vrs: &[u32]) -> Vec<f64> {
-        let mut values = vec![f64::NAN; vrs.len()];
-        assert_eq!(
-            unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) },
-            fmi2OK
-        );
-        values
-    }
-
-    fn exit_initialization(&self) -> fmi2Status {
-        unsafe { fmi2ExitInitializationMode(self.c) }
-    }
-
-    fn step(&self, t: f64, h: f64) {
-        assert_eq!(unsafe { fmi2DoStep(self.c, t, h, fmi2True) }, fmi2OK);
-    }
-}
-
-impl Drop for Fmu {
-    fn drop(&mut self) {
-        unsafe { fmi2FreeInstance(self.c) };
-    }
-}
 
 fn random_params(rng: &mut ChaCha8Rng) -> ControllerParams {
     let flat: Vec<f64> = params::bounds()
