@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::model_description::LOG_CATEGORIES;
 use crate::types::*;
-use crate::variables::{Access, Accessor, Causality, Field, Initial, Variability, Variable};
+use crate::variables::{Access, Accessor, Causality, Initial, Variability, Variable};
 use crate::{FmuModel, ModelError};
 
 /// The states of the FMI 2.0 Co-Simulation state machine (FMI 2.0 section 4.2.4) that this
@@ -194,41 +194,9 @@ impl LayerState {
     }
 }
 
-/// How the hot path reaches a value: at a byte offset inside the model (a [`Field`]), or
-/// through the variable's closure.
-pub(crate) enum Place<M: 'static, T: 'static> {
-    Offset(Field<M, T>),
-    Closure(&'static (dyn Fn(&mut M) -> &mut T + Send + Sync)),
-}
-
-impl<M: 'static, T: Copy + 'static> Place<M, T> {
-    fn of(access: &'static Access<M, T>) -> Self {
-        match access {
-            Access::Field(field) => Place::Offset(*field),
-            Access::Computed(f) => Place::Closure(&**f),
-        }
-    }
-
-    #[inline(always)]
-    pub fn get(&self, model: &mut M) -> T {
-        match self {
-            Place::Offset(field) => *field.get(model),
-            Place::Closure(f) => *f(model),
-        }
-    }
-
-    #[inline(always)]
-    pub fn set(&self, model: &mut M, value: T) {
-        match self {
-            Place::Offset(field) => *field.get_mut(model) = value,
-            Place::Closure(f) => *f(model) = value,
-        }
-    }
-}
-
 /// One Real variable as the hot path sees it: where it lives and the checks, no lookup.
 pub(crate) struct RealSlot<M: 'static> {
-    pub place: Place<M, f64>,
+    pub place: &'static Access<M, f64>,
     /// The accepted range `[lo, hi]`: the variable's `min`/`max` narrowed to finite values, so
     /// that one pair of comparisons refuses out-of-range, infinite and NaN values alike.
     pub lo: f64,
@@ -238,7 +206,7 @@ pub(crate) struct RealSlot<M: 'static> {
 }
 
 pub(crate) struct IntegerSlot<M: 'static> {
-    pub place: Place<M, i32>,
+    pub place: &'static Access<M, i32>,
     pub min: f64,
     pub max: f64,
     pub settable: u32,
@@ -246,7 +214,7 @@ pub(crate) struct IntegerSlot<M: 'static> {
 }
 
 pub(crate) struct BooleanSlot<M: 'static> {
-    pub place: Place<M, bool>,
+    pub place: &'static Access<M, bool>,
     pub settable: u32,
     pub variable: &'static Variable<M>,
 }
@@ -269,17 +237,17 @@ impl<M: FmuModel> Layout<M> {
             let max = variable.max.unwrap_or(f64::INFINITY);
             match &variable.accessor {
                 Accessor::Real(access) => layout.reals.push(RealSlot {
-                    place: Place::of(access),
+                    place: access,
                     lo: min.max(f64::MIN),
                     hi: max.min(f64::MAX),
                     settable,
                     variable,
                 }),
                 Accessor::Integer(access) => {
-                    layout.integers.push(IntegerSlot { place: Place::of(access), min, max, settable, variable })
+                    layout.integers.push(IntegerSlot { place: access, min, max, settable, variable })
                 }
                 Accessor::Boolean(access) => {
-                    layout.booleans.push(BooleanSlot { place: Place::of(access), settable, variable })
+                    layout.booleans.push(BooleanSlot { place: access, settable, variable })
                 }
             }
         }
@@ -631,7 +599,7 @@ impl<M: FmuModel> Instance<M> {
         let mut unknown = None;
         for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
             match reals.get(vr as usize) {
-                Some(slot) => *value = slot.place.get(model),
+                Some(slot) => *value = *slot.place.get_mut(model),
                 None => {
                     unknown = Some(vr);
                     break;
@@ -648,7 +616,7 @@ impl<M: FmuModel> Instance<M> {
         self.refresh_outputs();
         for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
             match self.layout.integers.get(vr as usize) {
-                Some(slot) => *value = slot.place.get(&mut self.model),
+                Some(slot) => *value = *slot.place.get_mut(&mut self.model),
                 None => return self.unknown_vr("fmi2GetInteger", "Integer", vr, self.layout.integers.len()),
             }
         }
@@ -659,7 +627,7 @@ impl<M: FmuModel> Instance<M> {
         self.refresh_outputs();
         for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
             match self.layout.booleans.get(vr as usize) {
-                Some(slot) => *value = if slot.place.get(&mut self.model) { fmi2True } else { fmi2False },
+                Some(slot) => *value = if *slot.place.get_mut(&mut self.model) { fmi2True } else { fmi2False },
                 None => return self.unknown_vr("fmi2GetBoolean", "Boolean", vr, self.layout.booleans.len()),
             }
         }
@@ -687,7 +655,7 @@ impl<M: FmuModel> Instance<M> {
             for (&vr, &value) in vrs.iter().zip(values) {
                 // Every `vr` was found in the table by the loop above.
                 if let Some(slot) = reals.get(vr as usize) {
-                    slot.place.set(model, value);
+                    *slot.place.get_mut(model) = value;
                 }
             }
         } else {
@@ -737,7 +705,7 @@ impl<M: FmuModel> Instance<M> {
         for (&vr, &value) in vrs.iter().zip(values) {
             // Every `vr` was found in the table by the loop above.
             if let Some(slot) = self.layout.integers.get(vr as usize) {
-                slot.place.set(&mut self.model, value);
+                *slot.place.get_mut(&mut self.model) = value;
             }
         }
         self.layer.outputs_stale = true;
@@ -759,7 +727,7 @@ impl<M: FmuModel> Instance<M> {
             // Every `vr` was found in the table by the loop above. Any non-zero fmi2Boolean
             // reads as true, as C would.
             if let Some(slot) = self.layout.booleans.get(vr as usize) {
-                slot.place.set(&mut self.model, value != fmi2False);
+                *slot.place.get_mut(&mut self.model) = value != fmi2False;
             }
         }
         self.layer.outputs_stale = true;

@@ -139,23 +139,21 @@ impl<M, T> Field<M, T> {
 /// ```
 #[macro_export]
 macro_rules! field {
-    ($model:ty, $($path:ident).+ [$index:expr]) => {
+    ($model:ty, $($path:ident).+ [$index:expr]) => {{
+        // Everything the caller wrote is evaluated outside the unsafe block.
+        let offset = ::core::mem::offset_of!($model, $($path).+);
+        let index: usize = $index;
+        let projection: fn(&$model) -> &_ = |m| &m.$($path).+;
         // SAFETY: the offset of the array field the projection names (offset_of! accepts only
         // struct fields, so the array lies inline in the model).
-        unsafe {
-            $crate::variables::Field::from_array_offset(
-                ::core::mem::offset_of!($model, $($path).+),
-                $index,
-                |m: &$model| &m.$($path).+,
-            )
-        }
-    };
-    ($model:ty, $($path:ident).+) => {
+        unsafe { $crate::variables::Field::from_array_offset(offset, index, projection) }
+    }};
+    ($model:ty, $($path:ident).+) => {{
+        let offset = ::core::mem::offset_of!($model, $($path).+);
+        let projection: fn(&$model) -> &_ = |m| &m.$($path).+;
         // SAFETY: the offset of the struct field the projection names.
-        unsafe {
-            $crate::variables::Field::from_offset(::core::mem::offset_of!($model, $($path).+), |m: &$model| &m.$($path).+)
-        }
-    };
+        unsafe { $crate::variables::Field::from_offset(offset, projection) }
+    }};
 }
 
 /// Reaches one value inside the model, by FMI base type.

@@ -215,12 +215,10 @@ fn bind(sources: &[(usize, u32)], exchange: &Exchange<'_>) -> ProbeSources {
 impl Observer for WalkingProbe {
     fn observe(&mut self, time: f64, slaves: &mut [Box<dyn Slave>], exchange: &Exchange<'_>) -> Result<Flow, SlaveError> {
         if self.bound.is_none() {
-            self.bound = Some(bind(&self.sources, exchange));
+            // The first communication point of a run.
             self.read_joint_ranges(slaves)?;
         }
-        let Some(bound) = self.bound.as_mut() else {
-            return Ok(Flow::Continue);
-        };
+        let bound = self.bound.get_or_insert_with(|| bind(&self.sources, exchange));
         for read in &mut bound.direct {
             slaves[read.fmu].get_real(&read.refs, &mut read.buffer)?;
             for (&target, &value) in read.targets.iter().zip(&read.buffer) {
