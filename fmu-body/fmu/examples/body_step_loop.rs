@@ -2,7 +2,7 @@
 //! `fmi2DoStep`, get 12 outputs) run a fixed number of times, so that an instruction counter
 //! gives a repeatable cost per step where wall-clock timings on a shared machine are not:
 //!
-//! `valgrind --tool=callgrind target/release/examples/step_loop <steps> [swing|standing]`;
+//! `valgrind --tool=callgrind target/release/examples/body_step_loop <steps> [swing|standing]`;
 //! compare two step counts and divide the difference by the extra steps.
 
 #[path = "../tests/common/mod.rs"]

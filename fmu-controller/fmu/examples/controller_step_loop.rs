@@ -1,6 +1,6 @@
 //! Profiling aid: the loop of `benches/do_step.rs` run a fixed number of times, so that an
 //! instruction counter (`valgrind --tool=callgrind`) gives a cost per step:
-//! `step_loop <steps> [solver.method]`; compare two step counts and divide the difference.
+//! `controller_step_loop <steps> [solver.method]`; compare two step counts and divide the difference.
 
 #[path = "../tests/common/mod.rs"]
 mod common;
