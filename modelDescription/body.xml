@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="body" guid="{72e0ab93-09d7-88aa-be98-4ef3e0643691}" description="2D human (9 DOF: pelvis sliders, back, hip/knee/ankle x2) wearing a massless exoskeleton, with passive joints, stops and ground contact" generationTool="exo-gait fmi-export" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="body" guid="{96e6df21-2ee2-8336-a8ac-438255f83f69}" description="2D human (9 DOF: pelvis sliders, back, hip/knee/ankle x2) wearing a massless exoskeleton, with passive joints, stops and ground contact" generationTool="exo-gait fmi-export" variableNamingConvention="structured" numberOfEventIndicators="0">
 
   <CoSimulation modelIdentifier="body" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
 
@@ -103,68 +103,68 @@
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="hip_l.velocity" valueReference="7" description="joint angular velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="knee_l.angle" valueReference="7" description="joint angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="hip_l.passive_torque" valueReference="8" description="passive tissue torque applied to the joint (-T of Eq. 1)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="ankle_l.angle" valueReference="8" description="joint angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="knee_l.angle" valueReference="9" description="joint angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hip_r.angle" valueReference="9" description="joint angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="knee_l.velocity" valueReference="10" description="joint angular velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 12 -->
-    <ScalarVariable name="knee_l.passive_torque" valueReference="11" description="passive tissue torque applied to the joint (-T of Eq. 1)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- index 13 -->
-    <ScalarVariable name="ankle_l.angle" valueReference="12" description="joint angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="knee_r.angle" valueReference="10" description="joint angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="ankle_r.angle" valueReference="11" description="joint angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="hip_l.velocity" valueReference="12" description="joint angular velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="ankle_l.velocity" valueReference="13" description="joint angular velocity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="knee_l.velocity" valueReference="13" description="joint angular velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="ankle_l.passive_torque" valueReference="14" description="passive tissue torque applied to the joint (-T of Eq. 1)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="ankle_l.velocity" valueReference="14" description="joint angular velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="hip_r.angle" valueReference="15" description="joint angle" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="hip_r.velocity" valueReference="15" description="joint angular velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="hip_r.velocity" valueReference="16" description="joint angular velocity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="knee_r.velocity" valueReference="16" description="joint angular velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="hip_r.passive_torque" valueReference="17" description="passive tissue torque applied to the joint (-T of Eq. 1)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- index 19 -->
-    <ScalarVariable name="knee_r.angle" valueReference="18" description="joint angle" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 20 -->
-    <ScalarVariable name="knee_r.velocity" valueReference="19" description="joint angular velocity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ankle_r.velocity" valueReference="17" description="joint angular velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="hip_l.passive_torque" valueReference="18" description="passive tissue torque applied to the joint (-T of Eq. 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="knee_l.passive_torque" valueReference="19" description="passive tissue torque applied to the joint (-T of Eq. 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="knee_r.passive_torque" valueReference="20" description="passive tissue torque applied to the joint (-T of Eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ankle_l.passive_torque" valueReference="20" description="passive tissue torque applied to the joint (-T of Eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="ankle_r.angle" valueReference="21" description="joint angle" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="hip_r.passive_torque" valueReference="21" description="passive tissue torque applied to the joint (-T of Eq. 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="ankle_r.velocity" valueReference="22" description="joint angular velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="knee_r.passive_torque" valueReference="22" description="passive tissue torque applied to the joint (-T of Eq. 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="ankle_r.passive_torque" valueReference="23" description="passive tissue torque applied to the joint (-T of Eq. 1)" causality="output" variability="continuous" initial="calculated">

@@ -175,7 +175,8 @@ pub struct LayerState {
     /// End of the last completed step (`fmi2LastSuccessfulTime`), s.
     pub last_successful_time: f64,
     pub last_step: StepOutcome,
-    /// Set by every fmi2Set*: the next fmi2Get* first calls `M::update_outputs`.
+    /// Set by every fmi2Set* (and by every step of a model with
+    /// `FmuModel::OUTPUTS_UPDATED_ON_READ`): the next fmi2Get* first calls `M::update_outputs`.
     pub outputs_stale: bool,
 }
 
@@ -203,6 +204,16 @@ pub(crate) struct RealSlot<M: 'static> {
     pub hi: f64,
     pub settable: u32,
     pub variable: &'static Variable<M>,
+    /// Byte offset of the value in the model, where it is a plain field (`get_run > 0`).
+    pub offset: usize,
+    /// How many Real variables from this one on (value references `vr`, `vr + 1`, …) are
+    /// plain fields lying one after another in the model: a request naming them in that order
+    /// (a master's usual request, e.g. six joint angles) is copied as one block instead of
+    /// value by value. 0 for a computed value.
+    pub get_run: u32,
+    /// As `get_run`, further requiring the same settable states and range along the run, so
+    /// that one state check and one range loop cover the block.
+    pub set_run: u32,
 }
 
 pub(crate) struct IntegerSlot<M: 'static> {
@@ -242,6 +253,12 @@ impl<M: FmuModel> Layout<M> {
                     hi: max.min(f64::MAX),
                     settable,
                     variable,
+                    offset: match access {
+                        Access::Field(field) => field.offset(),
+                        Access::Computed(_) => 0,
+                    },
+                    get_run: 0,
+                    set_run: 0,
                 }),
                 Accessor::Integer(access) => {
                     layout.integers.push(IntegerSlot { place: access, min, max, settable, variable })
@@ -251,8 +268,53 @@ impl<M: FmuModel> Layout<M> {
                 }
             }
         }
+        // Runs, from the last variable back: a field extends the run of the next one when
+        // that one lies right after it.
+        for vr in (0..layout.reals.len()).rev() {
+            let (get_run, set_run) = {
+                let slot = &layout.reals[vr];
+                if !matches!(slot.place, Access::Field(_)) {
+                    (0, 0)
+                } else {
+                    match layout.reals.get(vr + 1) {
+                        Some(next) if next.get_run > 0 && next.offset == slot.offset + std::mem::size_of::<f64>() => {
+                            let same_checks = next.settable == slot.settable && next.lo == slot.lo && next.hi == slot.hi;
+                            (next.get_run + 1, if same_checks { next.set_run + 1 } else { 1 })
+                        }
+                        _ => (1, 1),
+                    }
+                }
+            };
+            layout.reals[vr].get_run = get_run;
+            layout.reals[vr].set_run = set_run;
+        }
         layout
     }
+}
+
+/// How many references from `vrs[i]` on are consecutive (`vrs[i]`, `vrs[i] + 1`, …), at most
+/// `run` (the run of `vrs[i]`'s slot) and at least 1.
+#[inline(always)]
+fn matched_run(vrs: &[fmi2ValueReference], i: usize, run: u32) -> usize {
+    let limit = (run as usize).min(vrs.len() - i);
+    // A request that is not in order costs one comparison per value here.
+    if limit < 2 || vrs[i + 1] != vrs[i].wrapping_add(1) {
+        return 1;
+    }
+    let stretch = &vrs[i..i + limit];
+    // The usual request covers the whole run, or ends inside it.
+    if is_consecutive(stretch) {
+        return limit;
+    }
+    let first = stretch[0];
+    stretch.iter().enumerate().skip(1).position(|(k, &vr)| vr != first.wrapping_add(k as u32)).map_or(limit, |p| p + 1)
+}
+
+/// Whether `vrs` is `vrs[0]`, `vrs[0] + 1`, … (one comparison per value, no branch).
+#[inline(always)]
+fn is_consecutive(vrs: &[fmi2ValueReference]) -> bool {
+    let first = vrs.first().copied().unwrap_or(0);
+    vrs.iter().enumerate().fold(true, |ok, (k, &vr)| ok & (vr == first.wrapping_add(k as u32)))
 }
 
 /// What `fmi2Instantiate` hands out as `fmi2Component` (boxed; the address is stable).
@@ -521,7 +583,7 @@ impl<M: FmuModel> Instance<M> {
                 self.layer.time = current_time + step_size;
                 self.layer.last_successful_time = self.layer.time;
                 self.layer.last_step = StepOutcome::Ok;
-                self.layer.outputs_stale = false;
+                self.layer.outputs_stale = M::OUTPUTS_UPDATED_ON_READ;
                 fmi2Status::fmi2OK
             }
             Err(ModelError::Discard(reason)) => {
@@ -596,15 +658,27 @@ impl<M: FmuModel> Instance<M> {
         // The table and the model as locals: disjoint borrows, so the loop keeps the table's
         // address and length in registers instead of reloading them after every value.
         let (reals, model) = (&self.layout.reals[..], &mut self.model);
+        let n = vrs.len().min(values.len());
+        let (vrs, values) = (&vrs[..n], &mut values[..n]);
         let mut unknown = None;
-        for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
-            match reals.get(vr as usize) {
-                Some(slot) => *value = *slot.place.get_mut(model),
-                None => {
-                    unknown = Some(vr);
-                    break;
-                }
+        let mut i = 0;
+        while i < n {
+            let Some(slot) = reals.get(vrs[i] as usize) else {
+                unknown = Some(vrs[i]);
+                break;
+            };
+            let k = matched_run(vrs, i, slot.get_run);
+            if k > 1 {
+                let base = (&mut *model as *mut M).cast::<u8>().cast_const();
+                // SAFETY: `get_run` counts fields of type f64 at `offset`, `offset + 8`, …
+                // inside M (built from their `Field` offsets, see `Layout::build`), so these
+                // `k` values are fields of `model`, which is borrowed for the read.
+                let block = unsafe { std::slice::from_raw_parts(base.add(slot.offset).cast::<f64>(), k) };
+                values[i..i + k].copy_from_slice(block);
+            } else {
+                values[i] = *slot.place.get_mut(model);
             }
+            i += k;
         }
         match unknown {
             None => fmi2Status::fmi2OK,
@@ -642,8 +716,27 @@ impl<M: FmuModel> Instance<M> {
         let (reals, model) = (&self.layout.reals[..], &mut self.model);
         let n = vrs.len().min(values.len());
         let (vrs, values) = (&vrs[..n], &values[..n]);
-        // One branch per value on the common path: every refusal is sorted out in the cold
-        // `refused_real`, which repeats the checks to name the first failing value.
+        // The usual request of a master names one run of consecutive references (e.g. six
+        // joint torques): checked with one slot's checks and written as one block.
+        if let Some(slot) = vrs.first().and_then(|&vr| reals.get(vr as usize)) {
+            if n >= 2 && slot.set_run as usize >= n && is_consecutive(vrs) {
+                let in_range = values.iter().fold(true, |ok, &value| ok & (value >= slot.lo) & (value <= slot.hi));
+                if !(in_range & (slot.settable & state != 0)) {
+                    return self.refused_real(F, vrs, values);
+                }
+                let base = (&mut *model as *mut M).cast::<u8>();
+                // SAFETY: `set_run` (≤ `get_run`) counts fields of type f64 at `offset`,
+                // `offset + 8`, … inside M (see `Layout::build`), so these `n` values are
+                // fields of `model`, which is borrowed mutably for the write.
+                let block = unsafe { std::slice::from_raw_parts_mut(base.add(slot.offset).cast::<f64>(), n) };
+                block.copy_from_slice(values);
+                self.layer.outputs_stale = true;
+                return fmi2Status::fmi2OK;
+            }
+        }
+        // Any other request, value by value. One branch per value on the common path: every
+        // refusal is sorted out in the cold `refused_real`, which repeats the checks to name
+        // the first failing value.
         let mut ok = true;
         for (&vr, &value) in vrs.iter().zip(values) {
             ok &= match reals.get(vr as usize) {
@@ -651,15 +744,14 @@ impl<M: FmuModel> Instance<M> {
                 None => false,
             };
         }
-        if ok {
-            for (&vr, &value) in vrs.iter().zip(values) {
-                // Every `vr` was found in the table by the loop above.
-                if let Some(slot) = reals.get(vr as usize) {
-                    *slot.place.get_mut(model) = value;
-                }
-            }
-        } else {
+        if !ok {
             return self.refused_real(F, vrs, values);
+        }
+        for (&vr, &value) in vrs.iter().zip(values) {
+            // Every `vr` was found in the table by the loop above.
+            if let Some(slot) = reals.get(vr as usize) {
+                *slot.place.get_mut(model) = value;
+            }
         }
         self.layer.outputs_stale = true;
         fmi2Status::fmi2OK
@@ -732,5 +824,197 @@ impl<M: FmuModel> Instance<M> {
         }
         self.layer.outputs_stale = true;
         fmi2Status::fmi2OK
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    //! The block copies of `fmi2GetReal`/`fmi2SetReal` against a value-by-value reference,
+    //! over random requests: runs, partial runs, runs broken by a range, a computed value or
+    //! a type of variable that cannot be set, repeated and reversed references.
+
+    use super::*;
+    use crate::field;
+    use crate::variables::Causality::*;
+    use crate::variables::Variability::*;
+    use std::sync::OnceLock;
+
+    #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+    struct Blocks {
+        input: [f64; 5],
+        sum: f64,
+        output: [f64; 4],
+        gain: f64,
+    }
+
+    const REALS: usize = 11;
+    const LIMITED: usize = 3;
+
+    impl FmuModel for Blocks {
+        const MODEL_IDENTIFIER: &'static str = "blocks";
+        const MODEL_NAME: &'static str = "blocks";
+        const DESCRIPTION: &'static str = "test model of the layer's block copies";
+
+        fn variables() -> &'static [Variable<Self>] {
+            static TABLE: OnceLock<Vec<Variable<Blocks>>> = OnceLock::new();
+            TABLE.get_or_init(|| {
+                let mut table: Vec<Variable<Blocks>> = (0..5)
+                    .map(|i| {
+                        let v = Variable::real_field(format!("input{i}"), Input, Continuous, field!(Blocks, input[i]));
+                        // The range of input 3 breaks the run for sets only.
+                        if i == LIMITED { v.range(-1.0, 1.0) } else { v }
+                    })
+                    .collect();
+                table.push(Variable::real("sum", Output, Continuous, |m: &mut Blocks| &mut m.sum));
+                table.extend((0..4).map(|i| Variable::real_field(format!("output{i}"), Output, Continuous, field!(Blocks, output[i]))));
+                table.push(Variable::real_field("gain", Parameter, Fixed, field!(Blocks, gain)));
+                assert_eq!(table.len(), REALS);
+                table
+            })
+        }
+
+        fn new() -> Self {
+            Blocks { input: [0.0; 5], sum: 0.0, output: [10.0, 11.0, 12.0, 13.0], gain: 1.0 }
+        }
+
+        fn initialize(&mut self, _start_time: f64) -> Result<(), ModelError> {
+            Ok(())
+        }
+
+        fn update_outputs(&mut self) {
+            self.sum = self.input.iter().sum();
+            self.output = std::array::from_fn(|i| self.gain * self.input[i] + i as f64);
+        }
+
+        fn do_step(&mut self, _current_time: f64, _step_size: f64) -> Result<(), ModelError> {
+            Ok(())
+        }
+    }
+
+    fn instance() -> Instance<Blocks> {
+        let callbacks = fmi2CallbackFunctions {
+            logger: None,
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: std::ptr::null_mut(),
+        };
+        Instance::new("blocks", crate::guid::<Blocks>(), &callbacks, false)
+    }
+
+    /// A small deterministic generator (xorshift), enough to draw requests.
+    struct Draw(u64);
+
+    impl Draw {
+        fn below(&mut self, n: usize) -> usize {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            (self.0 % n as u64) as usize
+        }
+    }
+
+    /// A request of up to 12 references, mostly made of consecutive stretches.
+    fn request(draw: &mut Draw) -> Vec<u32> {
+        let mut vrs = Vec::new();
+        let length = draw.below(13);
+        while vrs.len() < length {
+            let start = draw.below(REALS + 1); // REALS itself is unknown
+            let stretch = 1 + draw.below(6);
+            for k in 0..stretch {
+                match draw.below(8) {
+                    0 => vrs.push(start.saturating_sub(k) as u32), // descending
+                    1 => vrs.push(start as u32),                  // repeated
+                    _ => vrs.push((start + k) as u32),
+                }
+            }
+        }
+        vrs.truncate(length);
+        vrs
+    }
+
+    #[test]
+    fn runs_follow_adjacent_fields_and_stop_at_a_change_of_checks() {
+        let layout = Layout::<Blocks>::build();
+        let get: Vec<u32> = layout.reals.iter().map(|s| s.get_run).collect();
+        let set: Vec<u32> = layout.reals.iter().map(|s| s.set_run).collect();
+        assert_eq!(get[..5], [5, 4, 3, 2, 1]);
+        assert_eq!(set[..5], [3, 2, 1, 1, 1]);
+        // The computed sum has no run; the outputs run into `gain` only if it lies right after
+        // them, which the compiler's field order decides, so only their first three are fixed.
+        assert_eq!((get[5], set[5]), (0, 0));
+        assert!(get[6] >= 4 && get[7] >= 3 && get[8] >= 2 && get[9] >= 1);
+    }
+
+    #[test]
+    fn block_gets_equal_value_by_value_reads() {
+        let mut draw = Draw(0x9e37_79b9_7f4a_7c15);
+        let mut fmu = instance();
+        fmu.model.input = [1.0, -2.0, 3.0, 0.5, 5.0];
+        for _ in 0..20_000 {
+            let vrs = request(&mut draw);
+            let mut values = vec![f64::NAN; vrs.len()];
+            let status = fmu.get_real(&vrs, &mut values);
+            let mut reference = fmu.model.clone();
+            let table = Blocks::variables();
+            match vrs.iter().position(|&vr| vr as usize >= REALS) {
+                Some(bad) => {
+                    assert_eq!(status, fmi2Status::fmi2Error, "{vrs:?}");
+                    // Values before the unknown reference were read.
+                    for (i, &vr) in vrs[..bad].iter().enumerate() {
+                        let Accessor::Real(access) = &table[vr as usize].accessor else { unreachable!() };
+                        assert_eq!(values[i].to_bits(), access.get_mut(&mut reference).to_bits(), "{vrs:?}");
+                    }
+                }
+                None => {
+                    assert_eq!(status, fmi2Status::fmi2OK, "{vrs:?}");
+                    for (i, &vr) in vrs.iter().enumerate() {
+                        let Accessor::Real(access) = &table[vr as usize].accessor else { unreachable!() };
+                        assert_eq!(values[i].to_bits(), access.get_mut(&mut reference).to_bits(), "{vrs:?}");
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn block_sets_equal_value_by_value_writes_or_change_nothing() {
+        let mut draw = Draw(0x2545_f491_4f6c_dd1d);
+        let mut fmu = instance();
+        let table = Blocks::variables();
+        let mut refused = 0;
+        for round in 0..20_000 {
+            let vrs = request(&mut draw);
+            let values: Vec<f64> = (0..vrs.len())
+                .map(|_| match draw.below(40) {
+                    0 => f64::NAN,
+                    1 => f64::INFINITY,
+                    2 => 7.5, // outside input 3's range
+                    _ => draw.below(1000) as f64 / 1000.0 - 0.5 + round as f64,
+                })
+                .collect();
+            let before = fmu.model.clone();
+            let status = fmu.set_real(&vrs, &values);
+            let acceptable = vrs.iter().zip(&values).all(|(&vr, &value)| {
+                let vr = vr as usize;
+                let in_range = if vr == LIMITED { (-1.0..=1.0).contains(&value) } else { value.is_finite() };
+                // Instantiated: inputs and the parameter are settable, outputs are not.
+                (vr < 5 || vr == 10) && in_range
+            });
+            if acceptable {
+                assert_eq!(status, fmi2Status::fmi2OK, "{vrs:?} {values:?}");
+                let mut expected = before;
+                for (&vr, &value) in vrs.iter().zip(&values) {
+                    let Accessor::Real(access) = &table[vr as usize].accessor else { unreachable!() };
+                    *access.get_mut(&mut expected) = value;
+                }
+                assert_eq!(fmu.model, expected, "{vrs:?} {values:?}");
+            } else {
+                refused += 1;
+                assert_eq!(status, fmi2Status::fmi2Error, "{vrs:?} {values:?}");
+                assert_eq!(fmu.model, before, "a refused set wrote something: {vrs:?} {values:?}");
+            }
+        }
+        assert!(refused > 1000 && refused < 19_000, "both outcomes drawn often: {refused} refused");
     }
 }

@@ -89,7 +89,14 @@ pub trait FmuModel: Clone + Send + serde::Serialize + serde::de::DeserializeOwne
     /// work on the start values of `new()` (and must not panic on them).
     fn update_outputs(&mut self);
 
+    /// Whether `do_step` leaves the outputs to [`FmuModel::update_outputs`], which the layer
+    /// then calls before the next get (false: `do_step` writes them itself). A model whose
+    /// outputs depend directly on its inputs is usually given new inputs after a step before
+    /// anything is read, so outputs written by the step would be computed twice.
+    const OUTPUTS_UPDATED_ON_READ: bool = false;
+
     /// Advance from `current_time` by `step_size` (> 0, any size: the model sub-steps),
-    /// leaving the outputs at the end of the step.
+    /// leaving the outputs at the end of the step (or, with
+    /// [`FmuModel::OUTPUTS_UPDATED_ON_READ`], leaving them to `update_outputs`).
     fn do_step(&mut self, current_time: f64, step_size: f64) -> Result<(), ModelError>;
 }

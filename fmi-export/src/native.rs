@@ -57,6 +57,10 @@ impl<M: FmuModel> NativeRun<M> {
     /// clock, as an FMI master does: FMPy passes `start + n·h`, not a running sum).
     pub fn step(&mut self, current_time: f64, step_size: f64) -> Result<(), NativeError> {
         self.model.do_step(current_time, step_size)?;
+        if M::OUTPUTS_UPDATED_ON_READ {
+            // What the layer does before the next get.
+            self.model.update_outputs();
+        }
         self.time = current_time + step_size;
         Ok(())
     }

@@ -34,7 +34,12 @@ pub struct BodyState {
 }
 
 /// Values the FMU publishes, computed from the state by [`Body::outputs`].
+///
+/// `repr(C)` keeps the fields in this order in memory, so the angles and then the velocities
+/// are one block of twelve values, which the FMI layer copies in one go for a master that
+/// asks for them in that order.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[repr(C)]
 pub struct Outputs {
     /// Leg joint angles (rad) and velocities (rad/s), hip_l … ankle_r.
     pub angle: [f64; NJ],

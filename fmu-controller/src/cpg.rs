@@ -504,6 +504,18 @@ impl Cpg {
         )
     }
 
+    /// Whether the phases, their rates and every filtered signal are finite. The curves are
+    /// evaluated at the phases, so with finite phases they are finite too: this covers
+    /// everything the references are computed from.
+    pub fn is_finite(&self) -> bool {
+        // A NaN or an infinity makes the sum non-finite (∞ − ∞ is NaN), so one sum checks them
+        // all with one add per value; a sum of finite values overflows only past 1e308, which
+        // no valid signal reaches (and would be worth refusing).
+        let sum = |values: &[f64]| values.iter().sum::<f64>();
+        let phases = self.phases[0] + self.phases[1] + self.rates_now[0] + self.rates_now[1];
+        (phases + sum(&self.signals[0]) + sum(&self.signals[1])).is_finite()
+    }
+
     /// Advances phases and signals by `dt` seconds (`dt ≥ 0`; any size: RK4 sub-steps).
     pub fn step(&mut self, dt: f64) {
         if dt <= 0.0 {

@@ -279,6 +279,11 @@ impl Controller {
         self.cpg.step(dt);
     }
 
+    /// Whether the CPG state (phases, rates, filtered signals) is finite.
+    pub fn is_finite(&self) -> bool {
+        self.cpg.is_finite()
+    }
+
     /// Gait phase of `leg` in `[0, 2π)` (rad).
     pub fn phase(&self, leg: Leg) -> f64 {
         self.cpg.phase(leg)

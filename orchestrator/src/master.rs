@@ -157,20 +157,21 @@ pub fn plan_exchange(system: &ResolvedSystem) -> Result<Vec<Transfer>, SystemErr
     let mut ready: Vec<usize> = (0..n).filter(|&i| indegree[i] == 0).collect();
     let mut order: Vec<usize> = Vec::with_capacity(n);
     while !ready.is_empty() {
+        // `ready` is kept sorted, so a batch lists its connections in their declared order
+        // (for same-name wiring, the input's value reference order): an FMU's get and set
+        // then name consecutive references, which a layer like ours copies as one block.
         let pair = |c: &Connection| (c.from.fmu, c.to.fmu);
         let position = order
             .last()
             .and_then(|&last| ready.iter().position(|&i| pair(&connections[i]) == pair(&connections[last])))
-            .unwrap_or_else(|| {
-                let min = ready.iter().enumerate().min_by_key(|(_, &i)| i).map(|(p, _)| p);
-                min.unwrap_or(0)
-            });
-        let next = ready.swap_remove(position);
+            .unwrap_or(0);
+        let next = ready.remove(position);
         order.push(next);
         for &s in &successors[next] {
             indegree[s] -= 1;
             if indegree[s] == 0 {
-                ready.push(s);
+                let at = ready.partition_point(|&r| r < s);
+                ready.insert(at, s);
             }
         }
     }

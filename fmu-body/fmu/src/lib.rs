@@ -195,12 +195,17 @@ fn build_table() -> Table {
             .description("exoskeleton torque on the joint (positive: toward positive angle)"),
         );
     }
-    // ---- outputs
+    // ---- outputs: all angles, then all velocities (a master's request for them names
+    // consecutive value references of adjacent fields, which the FMI layer copies as blocks)
     for (j, joint) in JOINT_NAMES.iter().enumerate() {
         let angle = field!(BodyFmu, outputs.angle[j]);
         state_output(&mut t, &format!("{joint}.angle"), "rad", "joint angle", angle);
+    }
+    for (j, joint) in JOINT_NAMES.iter().enumerate() {
         let velocity = field!(BodyFmu, outputs.velocity[j]);
         state_output(&mut t, &format!("{joint}.velocity"), "rad/s", "joint angular velocity", velocity);
+    }
+    for (j, joint) in JOINT_NAMES.iter().enumerate() {
         output(
             &mut t,
             &format!("{joint}.passive_torque"),

@@ -44,7 +44,12 @@ pub const SOLVER_EXACT: i32 = 0;
 pub const SOLVER_RK4: i32 = 1;
 
 /// The controller FMU's variables and, once initialised, its running controller.
+///
+/// `repr(C)` keeps the fields in this order in memory: the angles and velocities (inputs)
+/// are one block of twelve values, as the value references list them, which the FMI layer
+/// checks and writes in one go.
 #[derive(Debug, Clone, Serialize, Deserialize)]
+#[repr(C)]
 pub struct ControllerFmu {
     params: ControllerParams,
     cpg: CpgSettings,
@@ -65,6 +70,11 @@ pub struct ControllerFmu {
     theta_ref_rate: [f64; JOINT_COUNT],
     stiffness: [f64; JOINT_COUNT],
     damping: [f64; JOINT_COUNT],
+    /// Whether the set-point outputs and phases above hold the controller's present state.
+    /// A step clears it and leaves them to the next read (`OUTPUTS_UPDATED_ON_READ`): the
+    /// master sets new angles before it reads the torques, so outputs written by the step
+    /// would be computed twice.
+    references_current: bool,
     /// Built by `initialize`; `None` before.
     controller: Option<Controller>,
 }
@@ -114,6 +124,7 @@ impl ControllerFmu {
         let references = controller.references();
         let phases = Leg::ALL.map(|leg| controller.phase(leg));
         self.write_references(&references, phases);
+        self.references_current = true;
     }
 
     /// Writes the set-point outputs and phases, then the torques from the present inputs.
@@ -143,21 +154,6 @@ impl ControllerFmu {
             };
             self.torque[slot] = reference.torque(self.angle[slot], self.velocity[slot]);
         }
-    }
-
-    /// Whether every output is finite.
-    fn outputs_are_finite(&self) -> bool {
-        // x·0 is 0 for every finite x and NaN for ±∞ and NaN, so the sum is 0 exactly when all
-        // outputs are finite: a short run of multiply-adds without a branch per value.
-        let mut probe = 0.0 * self.phase[0] + 0.0 * self.phase[1];
-        for slot in 0..JOINT_COUNT {
-            probe += 0.0 * self.torque[slot]
-                + 0.0 * self.theta_ref[slot]
-                + 0.0 * self.theta_ref_rate[slot]
-                + 0.0 * self.stiffness[slot]
-                + 0.0 * self.damping[slot];
-        }
-        probe == 0.0
     }
 }
 
@@ -270,6 +266,9 @@ fn build_table() -> Vec<Variable<ControllerFmu>> {
             .unit("s")
             .range(limits::SOLVER_STEP.0, limits::SOLVER_STEP.1),
     );
+    // All angles, then all velocities, then all torques: a master's request for the six of a
+    // kind names consecutive value references of adjacent fields, which the FMI layer copies as
+    // one block.
     for (slot, joint) in JOINT_NAMES.iter().enumerate() {
         table.push(
             Variable::real_field(
@@ -281,6 +280,8 @@ fn build_table() -> Vec<Variable<ControllerFmu>> {
             .description("joint angle")
             .unit("rad"),
         );
+    }
+    for (slot, joint) in JOINT_NAMES.iter().enumerate() {
         table.push(
             Variable::real_field(
                 format!("{joint}.velocity"),
@@ -293,13 +294,17 @@ fn build_table() -> Vec<Variable<ControllerFmu>> {
         );
     }
     for (slot, joint) in JOINT_NAMES.iter().enumerate() {
-        table.extend([
+        table.push(
             output(format!("{joint}.torque"), field!(ControllerFmu, torque[slot]))
                 .description(
                     "exoskeleton torque -[k (angle - theta_ref) + b (velocity - theta_ref_rate)]",
                 )
                 .unit("N.m")
                 .direct_feedthrough(),
+        );
+    }
+    for (slot, joint) in JOINT_NAMES.iter().enumerate() {
+        table.extend([
             output(format!("{joint}.theta_ref"), field!(ControllerFmu, theta_ref[slot]))
             .description("filtered reference angle")
             .unit("rad"),
@@ -346,7 +351,7 @@ impl FmuModel for ControllerFmu {
     }
 
     fn new() -> Self {
-        let mut fmu = ControllerFmu {
+        ControllerFmu {
             params: ControllerParams::default(),
             cpg: CpgSettings::default(),
             standing: StandingPosture::default(),
@@ -360,10 +365,12 @@ impl FmuModel for ControllerFmu {
             theta_ref_rate: [0.0; JOINT_COUNT],
             stiffness: [0.0; JOINT_COUNT],
             damping: [0.0; JOINT_COUNT],
+            references_current: false,
             controller: None,
-        };
-        fmu.update_outputs();
-        fmu
+        }
+        // No outputs yet: the layer starts them stale, so the first get (in Initialization
+        // Mode or after) calls `update_outputs`. Building the curves here would be paid on
+        // every `fmi2Reset`, which the optimiser calls before each evaluation.
     }
 
     fn initialize(&mut self, _start_time: f64) -> Result<(), ModelError> {
@@ -373,9 +380,18 @@ impl FmuModel for ControllerFmu {
         Ok(())
     }
 
+    const OUTPUTS_UPDATED_ON_READ: bool = true;
+
     fn update_outputs(&mut self) {
         match &self.controller {
-            // Only inputs can have changed since the last step (parameters are fixed).
+            // After a step: set-points, phases and torques.
+            Some(controller) if !self.references_current => {
+                let references = controller.references();
+                let phases = Leg::ALL.map(|leg| controller.phase(leg));
+                self.write_references(&references, phases);
+                self.references_current = true;
+            }
+            // After a set: only the inputs can have changed (parameters are fixed).
             Some(_) => self.write_torques(),
             // Before initialisation (a get in Initialization Mode): the outputs the present
             // parameters would start from. Invalid parameters leave the outputs as they are;
@@ -395,12 +411,10 @@ impl FmuModel for ControllerFmu {
             ));
         };
         controller.step(step_size);
-        let references = controller.references();
-        let phases = Leg::ALL.map(|leg| controller.phase(leg));
-        self.write_references(&references, phases);
+        self.references_current = false;
         // Validated parameters keep the state finite (the flow is closed-form, RK4 is kept
         // inside its stability region); this only guards against a broken invariant.
-        if !self.outputs_are_finite() {
+        if !controller.is_finite() {
             return Err(ModelError::StepFailed(format!(
                 "the controller state turned non-finite over a step of {step_size} s"
             )));
@@ -438,6 +452,8 @@ mod tests {
     #[test]
     fn outputs_before_initialization_reflect_the_parameters() {
         let mut fmu = ControllerFmu::new();
+        // What the layer does before the first get (its outputs start stale).
+        fmu.update_outputs();
         assert_eq!(fmu.stiffness, [100.0; JOINT_COUNT]);
         assert_eq!(fmu.phase, [0.0, std::f64::consts::PI]);
         fmu.standing.theta_ref[1] = -0.3;

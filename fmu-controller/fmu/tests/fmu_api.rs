@@ -100,6 +100,33 @@ fn stepping_through_the_c_api_matches_the_core_controller() {
     }
 }
 
+/// The step leaves the outputs to the next read (`OUTPUTS_UPDATED_ON_READ`): a read right
+/// after a step, with no set in between, must still give the set-points of the new time and
+/// the torques of the inputs held over the step.
+#[test]
+fn outputs_read_after_a_step_without_a_set_are_those_of_the_new_time() {
+    let fmu = Fmu::initialised(controller::SOLVER_EXACT);
+    let mut core = Controller::new(&ControllerConfig::default()).unwrap();
+    let (angle, velocity, torque) = (per_joint("angle"), per_joint("velocity"), per_joint("torque"));
+    let (stiffness, phases) = (per_joint("stiffness"), [real_vr("phase_l"), real_vr("phase_r")]);
+    let (angles, velocities) = inputs(3);
+    assert_eq!(fmu.set(&angle, &angles), fmi2OK);
+    assert_eq!(fmu.set(&velocity, &velocities), fmi2OK);
+    let h = 1e-3;
+    for n in 0..300 {
+        fmu.step(n as f64 * h, h);
+        core.step(h);
+        // Every other step reads the torques first, the others the set-points first.
+        if n % 2 == 0 {
+            assert_eq!(fmu.get(&torque), core.torques(&angles, &velocities).to_vec(), "step {n}");
+        }
+        let expected: Vec<f64> = core.references().iter().map(|r| r.stiffness).collect();
+        assert_eq!(fmu.get(&stiffness), expected, "step {n}");
+        assert_eq!(fmu.get(&phases), vec![core.phase(Leg::Left), core.phase(Leg::Right)]);
+        assert_eq!(fmu.get(&torque), core.torques(&angles, &velocities).to_vec(), "step {n}");
+    }
+}
+
 #[test]
 fn torques_respond_to_inputs_without_a_step() {
     let fmu = Fmu::new();

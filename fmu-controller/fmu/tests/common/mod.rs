@@ -46,13 +46,10 @@ pub fn per_joint(suffix: &str) -> Vec<u32> {
         .collect()
 }
 
-/// The master's exchange with the controller: the 12 inputs (angle and velocity of each joint,
-/// joint by joint) and the 6 torque outputs.
+/// The master's exchange with the controller, in the order `orchestrator`'s master uses: the 12
+/// inputs (the six angles, then the six velocities) and the 6 torque outputs.
 pub fn exchange_vrs() -> (Vec<u32>, Vec<u32>) {
-    let inputs = JOINT_NAMES
-        .iter()
-        .flat_map(|j| [real_vr(&format!("{j}.angle")), real_vr(&format!("{j}.velocity"))])
-        .collect();
+    let inputs = per_joint("angle").into_iter().chain(per_joint("velocity")).collect();
     (inputs, per_joint("torque"))
 }
 
