@@ -508,12 +508,20 @@ impl Cpg {
     /// evaluated at the phases, so with finite phases they are finite too: this covers
     /// everything the references are computed from.
     pub fn is_finite(&self) -> bool {
-        // A NaN or an infinity makes the sum non-finite (∞ − ∞ is NaN), so one sum checks them
-        // all with one add per value; a sum of finite values overflows only past 1e308, which
-        // no valid signal reaches (and would be worth refusing).
-        let sum = |values: &[f64]| values.iter().sum::<f64>();
         let phases = self.phases[0] + self.phases[1] + self.rates_now[0] + self.rates_now[1];
-        (phases + sum(&self.signals[0]) + sum(&self.signals[1])).is_finite()
+        match self.integrator {
+            // The closed-form flow maps finite signals to finite ones (y ← v + (y − v₀)·e^{−c·h},
+            // v and v₀ curve values at finite phases, 0 < e^{−c·h} ≤ 1), and they start finite:
+            // finite phases and rates are enough, and cost four adds instead of twenty-two.
+            Integrator::ExactFlow => phases.is_finite(),
+            // A NaN or an infinity makes the sum non-finite (∞ − ∞ is NaN), so one sum checks
+            // them all with one add per value; a sum of finite values overflows only past
+            // 1e308, which no valid signal reaches (and would be worth refusing).
+            Integrator::Rk4 { .. } => {
+                let sum = |values: &[f64]| values.iter().sum::<f64>();
+                (phases + sum(&self.signals[0]) + sum(&self.signals[1])).is_finite()
+            }
+        }
     }
 
     /// Advances phases and signals by `dt` seconds (`dt ≥ 0`; any size: RK4 sub-steps).
