@@ -60,7 +60,7 @@ fn perp(a: &Vector2<f64>) -> Vector2<f64> {
 }
 
 /// Positions and mass moments of one leg.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct LegKinematics {
     /// Absolute angular velocities of thigh, shank, foot (rad/s).
     pub omega: Vector3<f64>,
@@ -75,7 +75,7 @@ pub struct LegKinematics {
 }
 
 /// Stage 1 output: the configuration-dependent geometry.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Kinematics {
     /// Hip centre (m).
     pub pelvis: Vector2<f64>,
@@ -603,7 +603,7 @@ pub fn forward(
 /// kinematics, joint torques (passive, stops, back) and ground forces. The body computes them
 /// early when a master reads outputs between steps, and the next step's first stage starts
 /// from them ([`acceleration_from`]) instead of computing them again.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct StateForces {
     pub kinematics: Kinematics,
     pub joints: JointTorques,

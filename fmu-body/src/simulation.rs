@@ -136,9 +136,15 @@ pub struct Body {
 }
 
 /// [`StateForces`] at one state, keyed by the exact bits of that state (with the anchors
-/// already slid), so that it is used only where it equals what the step would compute.
+/// already slid), so that it is used only where it equals what the step would compute. The
+/// forces have a place of their own, computed into where they stay: moving a kilobyte into
+/// place cost three copies per read.
 #[derive(Debug, Clone, Default)]
-struct StageOneCache(Option<(BodyState, StateForces)>);
+struct StageOneCache {
+    /// The state `forces` were computed at; `None`: nothing kept.
+    key: Option<BodyState>,
+    forces: StateForces,
+}
 
 impl PartialEq for StageOneCache {
     /// A cache is not part of the value it speeds up.
@@ -154,10 +160,35 @@ fn same_bits(a: &BodyState, b: &BodyState) -> bool {
     same(&a.q, &b.q) & same(&a.qd, &b.qd) & same(&a.anchors, &b.anchors)
 }
 
+/// [`state_forces`] at `state` with the anchors slid (they are part of the state), written
+/// into `forces`, on the same code path as [`Body::substep`] so that what is kept is exactly
+/// what the step would compute.
+fn slid_state_forces(model: &BodyModel, state: &mut BodyState, forces: &mut StateForces) {
+    #[cfg(target_arch = "x86_64")]
+    if use_avx2() {
+        // SAFETY: the CPU supports AVX2, checked just above.
+        return unsafe { slid_state_forces_avx2(model, state, forces) };
+    }
+    slid_state_forces_portable(model, state, forces)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn slid_state_forces_avx2(model: &BodyModel, state: &mut BodyState, forces: &mut StateForces) {
+    slid_state_forces_portable(model, state, forces)
+}
+
+#[inline(always)]
+fn slid_state_forces_portable(model: &BodyModel, state: &mut BodyState, forces: &mut StateForces) {
+    let q = VectorQ::from(state.q);
+    let qd = VectorQ::from(state.qd);
+    *forces = state_forces(model, &q, &qd, &mut state.anchors, true);
+}
+
 impl StageOneCache {
     /// The forces, if they were computed at `state`.
     fn at(&self, state: &BodyState) -> Option<&StateForces> {
-        self.0.as_ref().filter(|(key, _)| same_bits(key, state)).map(|(_, forces)| forces)
+        self.key.as_ref().filter(|key| same_bits(key, state)).map(|_| &self.forces)
     }
 }
 
@@ -223,7 +254,7 @@ impl Body {
         if rest > 1e-9 * dt {
             self.substep(rest, kept);
         }
-        self.stage_one.0 = None;
+        self.stage_one.key = None;
         self.state.time = saved.time + h;
         let s = &self.state;
         if all_finite(&s.q) & all_finite(&s.qd) & all_finite(&s.anchors) {
@@ -273,7 +304,7 @@ impl Body {
     /// bit for bit.
     #[inline(always)]
     fn substep_portable(&mut self, dt: f64, kept: bool) {
-        let stage_one = if kept { self.stage_one.0.as_ref().map(|(_, forces)| forces) } else { None };
+        let stage_one = if kept { Some(&self.stage_one.forces) } else { None };
         let model = &self.model;
         let exo = &self.torque;
         let s = &mut self.state;
@@ -412,33 +443,10 @@ impl Body {
     /// step starts from. Kept in [`Body::stage_one`] for the next step's first stage (and further reads).
     fn keep_state_forces(&mut self) {
         if self.stage_one.at(&self.state).is_none() {
-            let forces = self.slid_state_forces();
-            self.stage_one.0 = Some((self.state, forces));
+            let Body { model, state, stage_one, .. } = self;
+            slid_state_forces(model, state, &mut stage_one.forces);
+            stage_one.key = Some(*state);
         }
-    }
-
-    /// [`state_forces`] at the present state with the anchors slid, on the same code path as
-    /// [`Body::substep`] so that what is kept is exactly what the step would compute.
-    fn slid_state_forces(&mut self) -> StateForces {
-        #[cfg(target_arch = "x86_64")]
-        if use_avx2() {
-            // SAFETY: the CPU supports AVX2, checked just above.
-            return unsafe { self.slid_state_forces_avx2() };
-        }
-        self.slid_state_forces_portable()
-    }
-
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    fn slid_state_forces_avx2(&mut self) -> StateForces {
-        self.slid_state_forces_portable()
-    }
-
-    #[inline(always)]
-    fn slid_state_forces_portable(&mut self) -> StateForces {
-        let q = VectorQ::from(self.state.q);
-        let qd = VectorQ::from(self.state.qd);
-        state_forces(&self.model, &q, &qd, &mut self.state.anchors, true)
     }
 
     /// Copies the outputs that are plain state values (joint angles and velocities, pelvis,
@@ -459,9 +467,7 @@ impl Body {
     /// bit-identical to those of [`Body::outputs`].
     pub fn derived_outputs(&mut self, group: OutputGroup, out: &mut Outputs) {
         self.keep_state_forces();
-        if let Some((_, forces)) = &self.stage_one.0 {
-            self.derived_outputs_at(group, forces, out);
-        }
+        self.derived_outputs_at(group, &self.stage_one.forces, out);
     }
 
     /// [`Body::derived_outputs`] from the kinematics and ground forces at the present state.
@@ -493,10 +499,8 @@ impl Body {
         let mut out = Outputs::default();
         self.state_outputs(&mut out);
         self.keep_state_forces();
-        if let Some((_, forces)) = &self.stage_one.0 {
-            for group in [OutputGroup::Motion, OutputGroup::Energy] {
-                self.derived_outputs_at(group, forces, &mut out);
-            }
+        for group in [OutputGroup::Motion, OutputGroup::Energy] {
+            self.derived_outputs_at(group, &self.stage_one.forces, &mut out);
         }
         out
     }
