@@ -137,8 +137,8 @@ pub struct Body {
 
 /// [`StateForces`] at one state, keyed by the exact bits of that state (with the anchors
 /// already slid), so that it is used only where it equals what the step would compute. The
-/// forces have a place of their own, computed into where they stay: moving a kilobyte into
-/// place cost three copies per read.
+/// forces have a place of their own and are computed where they stay: moving their ~500 bytes
+/// into an `Option` cost three copies per read.
 #[derive(Debug, Clone, Default)]
 struct StageOneCache {
     /// The state `forces` were computed at; `None`: nothing kept.

@@ -351,6 +351,9 @@ impl FmuModel for ControllerFmu {
     }
 
     fn new() -> Self {
+        // No outputs yet: the layer starts them stale, so the first get (in Initialization
+        // Mode or after) calls `update_outputs`. Building the curves here would be paid on
+        // every `fmi2Reset`, which the optimiser calls before each evaluation.
         ControllerFmu {
             params: ControllerParams::default(),
             cpg: CpgSettings::default(),
@@ -368,9 +371,6 @@ impl FmuModel for ControllerFmu {
             references_current: false,
             controller: None,
         }
-        // No outputs yet: the layer starts them stale, so the first get (in Initialization
-        // Mode or after) calls `update_outputs`. Building the curves here would be paid on
-        // every `fmi2Reset`, which the optimiser calls before each evaluation.
     }
 
     fn initialize(&mut self, _start_time: f64) -> Result<(), ModelError> {
