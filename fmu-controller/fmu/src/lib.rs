@@ -140,10 +140,10 @@ impl ControllerFmu {
     }
 
     /// Recomputes the torques from the present inputs and the set-point outputs, which hold
-    /// the controller's references at the present time (written at every step). This is all
-    /// a change of inputs needs: the CPG does not depend on them. Bit for bit what
-    /// [`Controller::torques`] gives, since it applies the same impedance law to the same
-    /// (already clamped) references.
+    /// the controller's references at the present time (written by the first read after a
+    /// step). This is all a change of inputs needs: the CPG does not depend on them. Bit for
+    /// bit what [`Controller::torques`] gives, since it applies the same impedance law to the
+    /// same (already clamped) references.
     fn write_torques(&mut self) {
         for slot in 0..JOINT_COUNT {
             let reference = JointReference {
@@ -164,7 +164,7 @@ fn real_parameter(
     Variable::real(name, Causality::Parameter, Variability::Fixed, field)
 }
 
-/// An output: a plain field the model writes after each step.
+/// An output: a plain field the model writes when it is read after a step or a set.
 fn output(name: impl Into<String>, field: Field<ControllerFmu, f64>) -> Variable<ControllerFmu> {
     Variable::real_field(name, Causality::Output, Variability::Continuous, field)
 }
