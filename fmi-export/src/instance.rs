@@ -839,7 +839,9 @@ mod tests {
     use crate::variables::Variability::*;
     use std::sync::OnceLock;
 
+    /// `repr(C)`: the fields lie in this order, so every run is known exactly.
     #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+    #[repr(C)]
     struct Blocks {
         input: [f64; 5],
         sum: f64,
@@ -938,12 +940,15 @@ mod tests {
         let layout = Layout::<Blocks>::build();
         let get: Vec<u32> = layout.reals.iter().map(|s| s.get_run).collect();
         let set: Vec<u32> = layout.reals.iter().map(|s| s.set_run).collect();
+        // Inputs 0-4 are adjacent (the run stops at the computed sum); input 3's range
+        // breaks the run for sets only.
         assert_eq!(get[..5], [5, 4, 3, 2, 1]);
         assert_eq!(set[..5], [3, 2, 1, 1, 1]);
-        // The computed sum has no run; the outputs run into `gain` only if it lies right after
-        // them, which the compiler's field order decides, so only their first three are fixed.
         assert_eq!((get[5], set[5]), (0, 0));
-        assert!(get[6] >= 4 && get[7] >= 3 && get[8] >= 2 && get[9] >= 1);
+        // The outputs run on into the parameter `gain`, which lies after them, for gets; a set
+        // run stops where the settable states change.
+        assert_eq!(get[6..], [5, 4, 3, 2, 1]);
+        assert_eq!(set[6..], [4, 3, 2, 1, 1]);
     }
 
     #[test]

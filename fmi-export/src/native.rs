@@ -34,6 +34,9 @@ pub enum NativeError {
 pub struct NativeRun<M: FmuModel> {
     model: M,
     time: f64,
+    /// As the layer's `outputs_stale`: set by a set (and by a step of a model with
+    /// `OUTPUTS_UPDATED_ON_READ`), cleared by the `update_outputs` of the next get.
+    outputs_stale: bool,
 }
 
 impl<M: FmuModel> NativeRun<M> {
@@ -43,13 +46,13 @@ impl<M: FmuModel> NativeRun<M> {
         for (name, value) in start_values {
             set_by_name(&mut model, name, *value)?;
         }
-        Ok(NativeRun { model, time: 0.0 })
+        Ok(NativeRun { model, time: 0.0, outputs_stale: true })
     }
 
     /// `fmi2ExitInitializationMode` equivalent.
     pub fn initialize(&mut self) -> Result<(), NativeError> {
         self.model.initialize(self.time)?;
-        self.model.update_outputs();
+        self.outputs_stale = true;
         Ok(())
     }
 
@@ -57,23 +60,25 @@ impl<M: FmuModel> NativeRun<M> {
     /// clock, as an FMI master does: FMPy passes `start + n·h`, not a running sum).
     pub fn step(&mut self, current_time: f64, step_size: f64) -> Result<(), NativeError> {
         self.model.do_step(current_time, step_size)?;
-        if M::OUTPUTS_UPDATED_ON_READ {
-            // What the layer does before the next get.
-            self.model.update_outputs();
-        }
+        self.outputs_stale = M::OUTPUTS_UPDATED_ON_READ;
         self.time = current_time + step_size;
         Ok(())
     }
 
-    /// Sets an input between steps (the FMI layer would call `update_outputs` before the next get).
+    /// Sets an input between steps.
     pub fn set(&mut self, name: &str, value: f64) -> Result<(), NativeError> {
         set_by_name(&mut self.model, name, value)?;
-        self.model.update_outputs();
+        self.outputs_stale = true;
         Ok(())
     }
 
-    /// The present value of a variable by name (Integer and Boolean as f64).
+    /// The present value of a variable by name (Integer and Boolean as f64), with the outputs
+    /// brought up to date first, as the layer's get does.
     pub fn get(&mut self, name: &str) -> Result<f64, NativeError> {
+        if self.outputs_stale {
+            self.model.update_outputs();
+            self.outputs_stale = false;
+        }
         let variable = M::variables()
             .iter()
             .find(|v| v.name == name)

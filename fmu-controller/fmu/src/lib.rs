@@ -121,10 +121,8 @@ impl ControllerFmu {
 
     /// Writes every output from `controller` and the present inputs.
     fn write_outputs(&mut self, controller: &Controller) {
-        let references = controller.references();
-        let phases = Leg::ALL.map(|leg| controller.phase(leg));
+        let (references, phases) = set_points(controller);
         self.write_references(&references, phases);
-        self.references_current = true;
     }
 
     /// Writes the set-point outputs and phases, then the torques from the present inputs.
@@ -136,6 +134,7 @@ impl ControllerFmu {
             self.damping[slot] = reference.damping;
         }
         self.phase = phases;
+        self.references_current = true;
         self.write_torques();
     }
 
@@ -155,6 +154,11 @@ impl ControllerFmu {
             self.torque[slot] = reference.torque(self.angle[slot], self.velocity[slot]);
         }
     }
+}
+
+/// The joints' set-points and both legs' phases of `controller` now.
+fn set_points(controller: &Controller) -> ([JointReference; JOINT_COUNT], [f64; 2]) {
+    (controller.references(), Leg::ALL.map(|leg| controller.phase(leg)))
 }
 
 fn real_parameter(
@@ -386,10 +390,9 @@ impl FmuModel for ControllerFmu {
         match &self.controller {
             // After a step: set-points, phases and torques.
             Some(controller) if !self.references_current => {
-                let references = controller.references();
-                let phases = Leg::ALL.map(|leg| controller.phase(leg));
+                // `write_outputs` would borrow `self` twice: the set-points first, then write.
+                let (references, phases) = set_points(controller);
                 self.write_references(&references, phases);
-                self.references_current = true;
             }
             // After a set: only the inputs can have changed (parameters are fixed).
             Some(_) => self.write_torques(),
