@@ -322,25 +322,37 @@ impl Body {
             acceleration(model, q, qd, exo, anchors, slide).unwrap_or(VectorQ::repeat(f64::NAN))
         }
         // Stage one: slides the anchors (once per step) and evaluates at the present state.
-        let first = |anchors: &mut [f64; NC]| match stage_one {
-            Some(forces) => acceleration_from(model, forces, exo).unwrap_or(VectorQ::repeat(f64::NAN)),
-            None => derivative(model, exo, &q, &qd, anchors, true),
-        };
+        // A function, not a closure: a closure is compiled on its own without the AVX2
+        // target feature of `substep_avx2` (as one, it ran on the baseline path: half the step).
+        #[inline(always)]
+        fn first_stage(
+            model: &BodyModel,
+            exo: &[f64; NJ],
+            kept: Option<&StateForces>,
+            q: &VectorQ,
+            qd: &VectorQ,
+            anchors: &mut [f64; NC],
+        ) -> VectorQ {
+            match kept {
+                Some(forces) => acceleration_from(model, forces, exo).unwrap_or(VectorQ::repeat(f64::NAN)),
+                None => derivative(model, exo, q, qd, anchors, true),
+            }
+        }
         let (q_new, qd_new) = match model.params.solver.method {
             Method::SemiImplicitEuler => {
-                let a = first(&mut s.anchors);
+                let a = first_stage(model, exo, stage_one, &q, &qd, &mut s.anchors);
                 let qd1 = qd + a * dt;
                 (q + qd1 * dt, qd1)
             }
             Method::Heun => {
-                let a1 = first(&mut s.anchors);
+                let a1 = first_stage(model, exo, stage_one, &q, &qd, &mut s.anchors);
                 let (q2, qd2) = (q + qd * dt, qd + a1 * dt);
                 let a2 = derivative(model, exo, &q2, &qd2, &mut s.anchors, false);
                 (q + (qd + qd2) * (0.5 * dt), qd + (a1 + a2) * (0.5 * dt))
             }
             Method::Rk4 => {
                 let half = 0.5 * dt;
-                let a1 = first(&mut s.anchors);
+                let a1 = first_stage(model, exo, stage_one, &q, &qd, &mut s.anchors);
                 let (q2, qd2) = (q + qd * half, qd + a1 * half);
                 let a2 = derivative(model, exo, &q2, &qd2, &mut s.anchors, false);
                 let (q3, qd3) = (q + qd2 * half, qd + a2 * half);
