@@ -158,8 +158,8 @@ pub struct Cpg {
     /// flow simply scales: `cot(ψ(t)/2) = cot(ψ(0)/2)·e^{−2Kt}` (+∞ at the in-phase state).
     /// Carried by the exact flow so that a step needs one `atan` and no other trigonometry.
     lock_cotangent: f64,
-    /// The decay factors of the last step size, reused while the master keeps its step.
-    decay: StepDecay,
+    /// The decay factors of the last few step sizes, reused while the master keeps its step.
+    decay: DecayCache,
 }
 
 /// Every curve evaluated at one leg's phase, one lane per curve, as a structure of arrays:
@@ -329,6 +329,41 @@ impl StepDecay {
     }
 }
 
+/// The [`StepDecay`] of the last few distinct step sizes, keyed by their exact bits.
+///
+/// A master that computes its communication points as `t_k = t_0 + k·h` hands out steps
+/// `t_{k+1} − t_k` that differ from `h` by rounding: a 10 s run at 1 ms has 13 distinct
+/// values, two or three of them alternating at any time. One entry would recompute both
+/// exponentials at almost every step; four keep them to a few per run, with the factors of
+/// each exact `dt`, so results do not depend on the cache.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+struct DecayCache {
+    entries: [StepDecay; 4],
+    /// The entry the next new step size replaces (round robin).
+    next: usize,
+}
+
+impl DecayCache {
+    fn new(oscillators: &PhaseOscillators, convergence: f64) -> Self {
+        // dt = 0 leaves everything as it is: factors of exactly 1.
+        let zero = StepDecay::new(oscillators, convergence, 0.0);
+        Self { entries: [zero; 4], next: 0 }
+    }
+
+    /// The factors of step size `dt` (s).
+    #[inline]
+    fn get(&mut self, oscillators: &PhaseOscillators, convergence: f64, dt: f64) -> StepDecay {
+        let bits = dt.to_bits();
+        if let Some(hit) = self.entries.iter().find(|e| e.dt.to_bits() == bits) {
+            return *hit;
+        }
+        let fresh = StepDecay::new(oscillators, convergence, dt);
+        self.entries[self.next % self.entries.len()] = fresh;
+        self.next = (self.next + 1) % self.entries.len();
+        fresh
+    }
+}
+
 /// `cot(ψ/2)` of a phase difference `ψ ∈ [0, 2π)`: +∞ at ψ = 0, 0 at ψ = π.
 fn half_cotangent(difference: f64) -> f64 {
     let half = 0.5 * difference;
@@ -424,8 +459,7 @@ impl Cpg {
             curves_now: [CurveLanes::new(n), CurveLanes::new(n)],
             rates_now: [0.0; 2],
             lock_cotangent: half_cotangent(wrap_phase(phases[1] - phases[0], TAU)),
-            // dt = 0 leaves everything as it is: factors of exactly 1.
-            decay: StepDecay::new(&oscillators, convergence, 0.0),
+            decay: DecayCache::new(&oscillators, convergence),
         };
         cpg.evaluate_curves();
         cpg.refresh_rates();
@@ -563,10 +597,7 @@ impl Cpg {
     /// as [`PhaseOscillators::advance_exact`], which needs a sine, a cosine and an `atan2` per
     /// step instead of one `atan`); the decay factors are computed once per step size.
     fn step_exact(&mut self, dt: f64) {
-        if dt != self.decay.dt {
-            self.decay = StepDecay::new(&self.oscillators, self.convergence, dt);
-        }
-        let decay = self.decay;
+        let decay = self.decay.get(&self.oscillators, self.convergence, dt);
         // +∞ (in phase) stays +∞ also when the factor underflows to 0.
         if self.lock_cotangent.is_finite() {
             self.lock_cotangent *= decay.lock;
@@ -931,6 +962,20 @@ mod tests {
                     }
                 }
             }
+        }
+    }
+
+    #[test]
+    fn decay_cache_gives_the_factors_of_each_exact_step() {
+        let oscillators = PhaseOscillators { frequency_hz: 0.9, coupling: 2.5 };
+        let mut cache = DecayCache::new(&oscillators, 3.0);
+        // The steps of a master at t_k = k·1 ms: more distinct values than entries,
+        // alternating, as in a real run.
+        let steps: Vec<f64> = (0..3000).map(|k| (k + 1) as f64 * 1e-3 - k as f64 * 1e-3).collect();
+        let distinct: std::collections::BTreeSet<u64> = steps.iter().map(|h| h.to_bits()).collect();
+        assert!(distinct.len() > 4, "{} distinct steps", distinct.len());
+        for &dt in steps.iter().chain([0.0, 2e-3, 1e-3, 5e-4, 1e-3, 7e-3, 2e-3].iter()) {
+            assert_eq!(cache.get(&oscillators, 3.0, dt), StepDecay::new(&oscillators, 3.0, dt), "dt = {dt:e}");
         }
     }
 
