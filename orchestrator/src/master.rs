@@ -115,6 +115,18 @@ impl<'a> Exchange<'a> {
     pub fn get(&self, slot: ExchangeSlot) -> Option<f64> {
         self.transfers.get(slot.transfer).and_then(|t| t.buffer.get(slot.position)).copied()
     }
+
+    /// The `len` values from `slot` on within its transfer, if they are all there.
+    #[inline]
+    pub fn get_run(&self, slot: ExchangeSlot, len: usize) -> Option<&[f64]> {
+        let buffer = &self.transfers.get(slot.transfer)?.buffer;
+        buffer.get(slot.position..slot.position.checked_add(len)?)
+    }
+
+    /// The slot `offset` places after `slot` in the same transfer (it may not exist).
+    pub fn after(slot: ExchangeSlot, offset: usize) -> ExchangeSlot {
+        ExchangeSlot { transfer: slot.transfer, position: slot.position + offset }
+    }
 }
 
 /// One batch of the exchange: values read from one slave's outputs, written to another's

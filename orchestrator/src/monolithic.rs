@@ -119,9 +119,15 @@ impl BodyCore {
             variables.push(variable(name, causality, var_type, None));
         };
         use Causality::{Input, Output, Parameter};
+        // In the order of the body FMU's table (all angles, all velocities, all passive
+        // torques), so that both paths exchange the same requests.
         for (j, joint) in JOINTS.iter().enumerate() {
             add(format!("{joint}.angle"), BodyVar::Angle(j), Output, VarType::Real);
+        }
+        for (j, joint) in JOINTS.iter().enumerate() {
             add(format!("{joint}.velocity"), BodyVar::Velocity(j), Output, VarType::Real);
+        }
+        for (j, joint) in JOINTS.iter().enumerate() {
             add(format!("{joint}.passive_torque"), BodyVar::PassiveTorque(j), Output, VarType::Real);
         }
         add("pelvis.x".into(), BodyVar::PelvisX, Output, VarType::Real);
@@ -385,12 +391,18 @@ impl ControllerCore {
             variables.push(variable(name, causality, VarType::Real, None));
         };
         use Causality::{Input, Output, Parameter};
+        // In the order of the controller FMU's table: all angles, all velocities, all torques,
+        // then the set-points per joint.
         for (j, joint) in JOINTS.iter().enumerate() {
             add(format!("{joint}.angle"), ControllerVar::Angle(j), Input);
+        }
+        for (j, joint) in JOINTS.iter().enumerate() {
             add(format!("{joint}.velocity"), ControllerVar::Velocity(j), Input);
         }
         for (j, joint) in JOINTS.iter().enumerate() {
             add(format!("{joint}.torque"), ControllerVar::Torque(j), Output);
+        }
+        for (j, joint) in JOINTS.iter().enumerate() {
             add(format!("{joint}.theta_ref"), ControllerVar::ThetaRef(j), Output);
             add(format!("{joint}.stiffness"), ControllerVar::Stiffness(j), Output);
             add(format!("{joint}.damping"), ControllerVar::Damping(j), Output);
@@ -412,10 +424,10 @@ impl ControllerCore {
             add(format!("{}.damping0", joint.name()), ControllerVar::Damping0(j), Parameter);
         }
         number_by_type(&mut variables);
-        // Each torque depends directly on its own joint's angle and velocity (inputs 2j, 2j+1).
+        // Each torque depends directly on its own joint's angle and velocity (variables j, 6 + j).
         for v in variables.iter_mut() {
             if let Some(j) = JOINTS.iter().position(|joint| v.name == format!("{joint}.torque")) {
-                v.output_dependencies = Some(Dependencies::Inputs(vec![2 * j, 2 * j + 1]));
+                v.output_dependencies = Some(Dependencies::Inputs(vec![j, JOINT_COUNT + j]));
             }
         }
         let interface = ModelInterface::from_variables("fmu-controller (in process)", "controller", variables)

@@ -102,7 +102,35 @@ impl StopRules {
 impl StopRules {
     /// The first rule `sample` breaks, if any. Non-finite values are checked first (a NaN
     /// compares false with every bound and would otherwise slip through).
+    #[inline]
     pub fn check(&self, sample: &WalkingSample) -> Option<StopReason> {
+        // Every communication point passes through here and almost all pass: one branch-free
+        // test first, then the rules one by one (in their order of precedence) for a sample
+        // that breaks one.
+        // The sum of the values is finite if they all are (it may overflow for huge finite
+        // values: then the rules below find nothing broken and the sample passes after all).
+        let mut sum = [sample.com_y, sample.pelvis_x];
+        for j in 0..6 {
+            sum[j % 2] += sample.angles[j] + sample.velocities[j] + sample.torques[j];
+        }
+        let mut pass = (sum[0] + sum[1]).abs() < f64::INFINITY;
+        for j in 0..6 {
+            let (lo, hi) = self.joint_ranges[j];
+            pass &= (sample.angles[j] >= lo) & (sample.angles[j] <= hi);
+        }
+        let (lo, hi) = self.com_height;
+        pass &= (sample.com_y > lo) & (sample.com_y < hi);
+        if pass {
+            None
+        } else {
+            self.broken_rule(sample)
+        }
+    }
+
+    /// [`StopRules::check`] for a sample that failed its combined test.
+    #[cold]
+    #[inline(never)]
+    fn broken_rule(&self, sample: &WalkingSample) -> Option<StopReason> {
         for (i, joint) in JOINTS.iter().enumerate() {
             for (value, what) in [
                 (sample.angles[i], "angle"),
@@ -181,6 +209,7 @@ impl MetricsAccumulator {
 
     /// Adds the communication point `sample`. The torque integral gains the step from the
     /// previous sample to this one, with the previous sample's (held) torques.
+    #[inline]
     pub fn add(&mut self, sample: &WalkingSample) {
         match self.start {
             None => self.start = Some(*sample),

@@ -38,12 +38,22 @@ struct DirectRead {
     buffer: Vec<f64>,
 }
 
+/// Values of the probe's buffer from `target` on that lie one after another in one
+/// exchange buffer from `slot` on: copied as one block at every communication point.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct ExchangedRun {
+    target: usize,
+    slot: ExchangeSlot,
+    len: usize,
+}
+
 /// Where each of the probe's values comes from, bound to an exchange plan at the first
 /// communication point of a run.
 #[derive(Debug, Clone)]
 struct ProbeSources {
-    /// (buffer index, slot) of the values the exchange has already read.
-    exchanged: Vec<(usize, ExchangeSlot)>,
+    /// The values the exchange has already read, as runs (the walking system has three:
+    /// the twelve joint states, `com.y` with `pelvis.x`, the six torques).
+    exchanged: Vec<ExchangedRun>,
     /// The rest, read with one `fmi2GetReal` per slave.
     direct: Vec<DirectRead>,
 }
@@ -177,18 +187,21 @@ impl WalkingProbe {
     /// How many of the monitored values come from the exchange buffers (after the first
     /// communication point of a run; 0 before).
     pub fn exchanged_count(&self) -> usize {
-        self.bound.as_ref().map_or(0, |b| b.exchanged.len())
+        self.bound.as_ref().map_or(0, |b| b.exchanged.iter().map(|run| run.len).sum())
     }
 
 }
 
 /// Finds each of `sources` (slave, value reference) in the exchange, or plans to read it.
 fn bind(sources: &[(usize, u32)], exchange: &Exchange<'_>) -> ProbeSources {
-    let mut exchanged = Vec::new();
+    let mut exchanged: Vec<ExchangedRun> = Vec::new();
     let mut direct: Vec<DirectRead> = Vec::new();
     for (index, &(fmu, value_reference)) in sources.iter().enumerate() {
         match exchange.locate(fmu, value_reference) {
-            Some(slot) => exchanged.push((index, slot)),
+            Some(slot) => match exchanged.last_mut() {
+                Some(run) if run.target + run.len == index && Exchange::after(run.slot, run.len) == slot => run.len += 1,
+                _ => exchanged.push(ExchangedRun { target: index, slot, len: 1 }),
+            },
             None => {
                 let read = match direct.iter_mut().position(|d| d.fmu == fmu) {
                     Some(i) => &mut direct[i],
@@ -225,20 +238,29 @@ impl Observer for WalkingProbe {
                 self.values[target] = value;
             }
         }
-        for &(target, slot) in &bound.exchanged {
-            // The slot was located on this plan; a plan without it would be a bug of ours.
-            self.values[target] = exchange.get(slot).unwrap_or(f64::NAN);
+        for run in &bound.exchanged {
+            // The runs were located on this plan; a plan without them would be a bug of
+            // ours, reported as non-finite values by the stop rules.
+            if run.len == 1 {
+                self.values[run.target] = exchange.get(run.slot).unwrap_or(f64::NAN);
+                continue;
+            }
+            let targets = &mut self.values[run.target..run.target + run.len];
+            match exchange.get_run(run.slot, run.len) {
+                Some(values) => targets.copy_from_slice(values),
+                None => targets.fill(f64::NAN),
+            }
         }
         let v = &self.values;
-        let mut sample = WalkingSample {
+        let six = |from: usize| -> [f64; 6] { std::array::from_fn(|j| v[from + j]) };
+        let sample = WalkingSample {
             time,
+            angles: six(0),
+            velocities: six(6),
+            torques: six(TORQUES),
             com_y: v[COM_Y],
             pelvis_x: v[PELVIS_X],
-            ..WalkingSample::default()
         };
-        sample.angles.copy_from_slice(&v[0..6]);
-        sample.velocities.copy_from_slice(&v[6..12]);
-        sample.torques.copy_from_slice(&v[TORQUES..TORQUES + 6]);
         match self.rules.check(&sample) {
             None => {
                 self.accumulator.add(&sample);

@@ -81,8 +81,8 @@ impl BodyFmu {
     /// Copies the outputs that are plain state values.
     fn copy_state_outputs(&mut self) {
         let (q, qd) = match &self.body {
-            Some(body) => (body.state.q, body.state.qd),
-            None => (self.q0, self.qd0),
+            Some(body) => (&body.state.q, &body.state.qd),
+            None => (&self.q0, &self.qd0),
         };
         let o = &mut self.outputs;
         o.angle.copy_from_slice(&q[dof::HIP_L..]);
