@@ -123,6 +123,29 @@ fn fmu_without_binary_for_this_platform() {
     assert_fails_with(&["simulate", "--system", system.to_str().expect("utf8")], &["toy.fmu", "binaries/"]);
 }
 
+/// A binary that is a shared library but no FMU (here the C maths library): the missing FMI
+/// functions are named when the FMU is loaded (the `fmi` crate's own wrappers would panic at
+/// the first call).
+#[cfg(all(target_os = "linux", target_arch = "x86_64"))]
+#[test]
+fn fmu_whose_binary_exports_no_fmi_function() {
+    let candidates = ["/lib/x86_64-linux-gnu/libm.so.6", "/usr/lib/x86_64-linux-gnu/libm.so.6", "/lib64/libm.so.6", "/usr/lib64/libm.so.6"];
+    let Some(library) = candidates.iter().find_map(|p| std::fs::read(p).ok()) else {
+        panic!("no libm.so.6 at any of {candidates:?}");
+    };
+    let dir = tempfile::tempdir().expect("tempdir");
+    write_zip(
+        &dir.path().join("toy.fmu"),
+        &[("modelDescription.xml", MODEL_DESCRIPTION.as_bytes()), ("binaries/linux64/toy.so", &library)],
+    );
+    let system = dir.path().join("system.toml");
+    std::fs::write(&system, "step = 0.01\nstop_time = 1.0\n[fmu.toy]\npath = \"toy.fmu\"\n").expect("write");
+    assert_fails_with(
+        &["simulate", "--system", system.to_str().expect("utf8")],
+        &["toy.fmu", "does not export", "fmi2Instantiate", "fmi2DoStep"],
+    );
+}
+
 #[test]
 fn command_line_mistake_exits_2() {
     let (code, _) = run(&["simulate", "--step", "fast"]);

@@ -1,9 +1,10 @@
 //! Importing FMI 2.0 Co-Simulation FMUs: safe extraction ([`archive`]), model description
-//! checks ([`description`]) and the [`FmiSlave`] that drives one instance through the `fmi`
-//! crate.
+//! checks ([`description`]), one instance called through the library the `fmi` crate loads
+//! (`instance`), and the [`FmiSlave`] that drives it as a [`crate::slave::Slave`].
 
 pub mod archive;
 pub mod description;
+mod instance;
 mod slave;
 
 pub use archive::{extract, extract_with_limits, ExtractLimits, ExtractedFmu};

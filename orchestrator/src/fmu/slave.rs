@@ -1,6 +1,7 @@
-//! One FMI 2.0 Co-Simulation instance, driven through the `fmi` crate.
+//! One FMI 2.0 Co-Simulation FMU as a [`Slave`]: imported and loaded with the `fmi` crate,
+//! called through [`CsInstance`].
 //!
-//! Threads: `fmi`'s `InstanceCS` holds a raw component pointer and is not `Send`, so an
+//! Threads: the instance holds a raw component pointer and is not `Send`, so an
 //! [`FmiSlave`] lives and dies on the thread that created it. Each optimiser worker thread
 //! therefore creates its own slaves (see [`crate::walking::FmiWalkingEvaluator`]). Each
 //! [`FmiSlave::load`] extracts the archive into its own directory, so every instance also gets
@@ -10,11 +11,11 @@
 use std::path::Path;
 
 use fmi::fmi2::import::Fmi2Import;
-use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
-use fmi::traits::{FmiImport, FmiInstance};
+use fmi::traits::FmiImport;
 
 use crate::error::{ImportError, SlaveError};
 use crate::fmu::description::ModelInterface;
+use crate::fmu::instance::CsInstance;
 use crate::fmu::{extract, platform_folder};
 use crate::slave::{Slave, StartValue, Value};
 
@@ -24,7 +25,7 @@ pub struct FmiSlave {
     interface: ModelInterface,
     // Field order matters: the instance (and its loaded library) must be dropped before the
     // import, whose drop deletes the extracted directory.
-    instance: InstanceCS,
+    instance: CsInstance,
     _import: Fmi2Import,
     // Scratch buffers for typed sets, reused to avoid allocation.
     real_refs: Vec<u32>,
@@ -44,8 +45,8 @@ impl std::fmt::Debug for FmiSlave {
     }
 }
 
-fn status_text(error: impl std::fmt::Debug) -> String {
-    format!("{error:?}")
+fn status_text(error: impl std::fmt::Display) -> String {
+    error.to_string()
 }
 
 impl FmiSlave {
@@ -73,13 +74,8 @@ impl FmiSlave {
         };
         let import = Fmi2Import::new(extracted.dir, &extracted.model_description_xml)
             .map_err(|e| fmi_error(format!("the fmi crate cannot read the model description: {e}")))?;
-        let instance = import
-            .instantiate_cs(instance_name, false, false)
-            .map_err(|e| fmi_error(format!("cannot load or instantiate {}: {e}", library.display())))?;
-        let version = Common::get_version(&instance);
-        if version != "2.0" {
-            return Err(fmi_error(format!("fmi2GetVersion returned {version:?}, expected \"2.0\"")));
-        }
+        let instance = CsInstance::new(&import, &interface.model_identifier, instance_name)
+            .map_err(|e| fmi_error(format!("{}: {e}", library.display())))?;
         Ok(FmiSlave {
             name: instance_name.to_owned(),
             interface,
@@ -94,7 +90,7 @@ impl FmiSlave {
         })
     }
 
-    fn error(&self, call: &'static str, status: impl std::fmt::Debug) -> SlaveError {
+    fn error(&self, call: &'static str, status: impl std::fmt::Display) -> SlaveError {
         SlaveError {
             instance: self.name.clone(),
             call,
@@ -113,7 +109,7 @@ impl Slave for FmiSlave {
     }
 
     fn reset(&mut self) -> Result<(), SlaveError> {
-        Common::reset(&mut self.instance).map_err(|e| self.error("fmi2Reset", e))?;
+        self.instance.reset().map_err(|e| self.error("fmi2Reset", e))?;
         Ok(())
     }
 
@@ -141,15 +137,15 @@ impl Slave for FmiSlave {
             }
         }
         if !self.real_refs.is_empty() {
-            let result = Common::set_real(&mut self.instance, &self.real_refs, &self.real_values);
+            let result = self.instance.set_real(&self.real_refs, &self.real_values);
             result.map_err(|e| self.error("fmi2SetReal", e))?;
         }
         if !self.int_refs.is_empty() {
-            let result = Common::set_integer(&mut self.instance, &self.int_refs, &self.int_values);
+            let result = self.instance.set_integer(&self.int_refs, &self.int_values);
             result.map_err(|e| self.error("fmi2SetInteger", e))?;
         }
         if !self.bool_refs.is_empty() {
-            let result = Common::set_boolean(&mut self.instance, &self.bool_refs, &self.bool_values);
+            let result = self.instance.set_boolean(&self.bool_refs, &self.bool_values);
             result.map_err(|e| self.error("fmi2SetBoolean", e))?;
         }
         Ok(())
@@ -158,43 +154,41 @@ impl Slave for FmiSlave {
     fn initialize(&mut self, start_time: f64) -> Result<(), SlaveError> {
         // No stop time is declared: the last communication step ends at the stop time up to
         // rounding, and an FMU that checks stopTime strictly would refuse it.
-        FmiInstance::enter_initialization_mode(&mut self.instance, None, start_time, None)
+        self.instance
+            .enter_initialization_mode(start_time)
             .map_err(|e| self.error("fmi2SetupExperiment/fmi2EnterInitializationMode", e))?;
-        FmiInstance::exit_initialization_mode(&mut self.instance)
+        self.instance
+            .exit_initialization_mode()
             .map_err(|e| self.error("fmi2ExitInitializationMode", e))?;
         Ok(())
     }
 
     #[inline]
     fn get_real(&mut self, value_references: &[u32], values: &mut [f64]) -> Result<(), SlaveError> {
-        match Common::get_real(&mut self.instance, value_references, values) {
-            Ok(_) => Ok(()),
+        match self.instance.get_real(value_references, values) {
+            Ok(()) => Ok(()),
             Err(e) => Err(self.error("fmi2GetReal", e)),
         }
     }
 
     #[inline]
     fn set_real(&mut self, value_references: &[u32], values: &[f64]) -> Result<(), SlaveError> {
-        match Common::set_real(&mut self.instance, value_references, values) {
-            Ok(_) => Ok(()),
+        match self.instance.set_real(value_references, values) {
+            Ok(()) => Ok(()),
             Err(e) => Err(self.error("fmi2SetReal", e)),
         }
     }
 
     #[inline]
     fn do_step(&mut self, time: f64, step: f64) -> Result<(), SlaveError> {
-        match CoSimulation::do_step(&self.instance, time, step, true) {
-            Ok(fmi::fmi2::Fmi2Res::Pending) => Err(self.error(
-                "fmi2DoStep",
-                "returned fmi2Pending (asynchronous stepping is not supported)",
-            )),
-            Ok(_) => Ok(()),
+        match self.instance.do_step(time, step) {
+            Ok(()) => Ok(()),
             Err(e) => Err(self.error("fmi2DoStep", e)),
         }
     }
 
     fn terminate(&mut self) -> Result<(), SlaveError> {
-        Common::terminate(&mut self.instance).map_err(|e| self.error("fmi2Terminate", e))?;
+        self.instance.terminate().map_err(|e| self.error("fmi2Terminate", e))?;
         Ok(())
     }
 }
