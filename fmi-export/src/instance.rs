@@ -547,9 +547,7 @@ impl<M: FmuModel> Instance<M> {
     #[inline]
     pub(crate) fn do_step(&mut self, current_time: f64, step_size: f64) -> fmi2Status {
         const F: &str = "fmi2DoStep";
-        // Two comparisons (NaN fails both): written with `is_finite` the compiler made ~30
-        // instructions of integer classification out of it, on every step.
-        if !((step_size > 0.0) & (step_size < f64::INFINITY)) {
+        if !(step_size > 0.0 && step_size.is_finite()) {
             return self.fail(
                 fmi2Status::fmi2Error,
                 F,

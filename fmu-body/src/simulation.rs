@@ -235,8 +235,7 @@ impl Body {
     /// `solver.step` and, if `h` is not a multiple, one last shorter step. On failure the state
     /// before the call is kept.
     pub fn step(&mut self, h: f64) -> Result<(), StepError> {
-        // Two comparisons, NaN failing both (see the layer's `do_step`).
-        if !((h > 0.0) & (h < f64::INFINITY)) {
+        if !(h.is_finite() && h > 0.0) {
             return Err(StepError::InvalidStepSize(h));
         }
         let saved = self.state;

@@ -51,8 +51,9 @@ struct ExchangedRun {
 /// communication point of a run.
 #[derive(Debug, Clone)]
 struct ProbeSources {
-    /// The values the exchange has already read, as runs (the walking system has three:
-    /// the twelve joint states, `com.y` with `pelvis.x`, the six torques).
+    /// The values the exchange has already read, as runs (the walking system has two: the
+    /// twelve joint states with `com.y` and `pelvis.x` from the body's get, and the six
+    /// torques from the controller's).
     exchanged: Vec<ExchangedRun>,
     /// The rest, read with one `fmi2GetReal` per slave.
     direct: Vec<DirectRead>,
