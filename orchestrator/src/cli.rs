@@ -264,8 +264,10 @@ pub fn load_average() -> Option<String> {
 /// ([`crate::optimize::ObjectiveSettings::check_step_ratio`]).
 #[derive(Debug, Clone, Args)]
 pub struct CheckArgs {
-    /// Also run every particle at this fraction of the communication step and score it by the
-    /// worse run, so that the gaits found do not depend on the step (about 2.1x the cost).
+    /// Confirm every score that beats its particle's best by a run at this fraction of the
+    /// communication step, keeping the worse of the two, so that the gaits found do not
+    /// depend on the step (most positions do not beat their particle's best and need no
+    /// second run).
     #[arg(long, default_value_t = crate::optimize::DEFAULT_CHECK_STEP_RATIO)]
     pub check_step: f64,
     /// One run per particle, as in the report (gaits may then only work at the tuned step).

@@ -29,9 +29,10 @@ pub struct ObjectiveSettings {
     pub step: f64,
     /// Longest run (s).
     pub stop_time: f64,
-    /// Also run every particle at this fraction of the communication step (the body
-    /// sub-steps to match) and score it by the worse of the two runs; `None`: one run, as in
-    /// the report. Without it the swarm finds gaits that exist only at the one step it was
+    /// Also run a particle at this fraction of the communication step (the body sub-steps to
+    /// match) and score it by the worse of the two runs, whenever its first run beats its
+    /// best (the only case where the second can change anything, see
+    /// [`WalkingObjective`]'s `evaluate_against`); `None`: one run, as in the report. Without it the swarm finds gaits that exist only at the one step it was
     /// tuned at: the start-up is near a bifurcation, and a gait tuned at 1 ms fell at 2.4 s
     /// at 0.5, 0.9 or 1.1 ms (found in the first full runs). Absent from older run
     /// directories, which therefore resume as they started.
@@ -39,8 +40,10 @@ pub struct ObjectiveSettings {
     pub check_step_ratio: Option<f64>,
 }
 
-/// The default [`ObjectiveSettings::check_step_ratio`] of `orchestrator optimize`: a second
-/// run at 0.9·h costs about 1.1 runs, so an evaluation costs about 2.1 runs.
+/// The default [`ObjectiveSettings::check_step_ratio`] of `orchestrator optimize`: a check
+/// run at 0.9·h costs about 1.1 runs, made only for the scores that beat their particle's
+/// best (a minority: the default optimisation ran in 80 s instead of 141 s with a check run
+/// for every position).
 pub const DEFAULT_CHECK_STEP_RATIO: f64 = 0.9;
 
 impl ObjectiveSettings {
@@ -135,15 +138,25 @@ impl pso::Objective for WalkingObjective {
     }
 
     fn evaluate(&self, worker: &mut WalkingEvaluator, x: &[f64]) -> pso::Evaluation {
+        self.evaluate_against(worker, x, f64::NEG_INFINITY)
+    }
+
+    /// The run at the nominal step, and the check run only if the nominal score beats the
+    /// particle's best (`incumbent`): the score is the worse of the two, so a nominal score
+    /// that does not beat it cannot either, and the swarm moves exactly as if both had run.
+    /// Such a position is scored by its nominal run alone (in `history.csv` too). Most
+    /// positions do not improve their particle's best, so this saves most check runs.
+    fn evaluate_against(&self, worker: &mut WalkingEvaluator, x: &[f64], incumbent: f64) -> pso::Evaluation {
         let step = self.settings.step;
         let nominal = run_at(worker, x, step);
         match self.settings.check_step_ratio {
-            None => nominal,
-            Some(ratio) => {
+            // `!(a > b)` also holds for a NaN score, the worst.
+            Some(ratio) if nominal.fitness > incumbent => {
                 let check = run_at(worker, x, step * ratio);
                 worker.master_mut().set_step_size(step);
                 worse(nominal, check)
             }
+            _ => nominal,
         }
     }
 }
@@ -210,6 +223,29 @@ mod tests {
         let expected = if at_check.fitness < at_h.fitness { &at_check } else { &at_h };
         assert_eq!(score.fitness, expected.fitness);
         assert_eq!(score.metrics, expected.metrics);
+    }
+
+    /// The check run is made only when the nominal score beats the particle's best: against
+    /// an unbeatable incumbent the score is the nominal run's, against a beatable one the
+    /// worse of the two, as `evaluate` gives.
+    #[test]
+    fn check_run_only_for_a_score_that_beats_the_incumbent() {
+        let x = monolithic::default_controller_parameters();
+        let checked = WalkingObjective::new(settings(Some(0.9))).expect("objective");
+        let mut worker = checked.new_worker().expect("worker");
+        let both = checked.evaluate(&mut worker, &x);
+        let single = WalkingObjective::new(settings(None)).expect("objective");
+        let mut other = single.new_worker().expect("worker");
+        let nominal = single.evaluate(&mut other, &x);
+        assert_ne!(both.fitness, nominal.fitness, "the check run should change this score");
+
+        let above = checked.evaluate_against(&mut worker, &x, f64::INFINITY);
+        assert_eq!((above.fitness, &above.metrics), (nominal.fitness, &nominal.metrics));
+        let equal = checked.evaluate_against(&mut worker, &x, nominal.fitness);
+        assert_eq!(equal.fitness, nominal.fitness, "a tie cannot improve a best: no check run");
+        let below = checked.evaluate_against(&mut worker, &x, nominal.fitness - 1.0);
+        assert_eq!((below.fitness, &below.metrics), (both.fitness, &both.metrics));
+        assert_eq!(worker.master_mut().step_size(), 1e-3);
     }
 
     #[test]

@@ -51,6 +51,8 @@ pub(crate) enum BatchOutcome {
 struct Batch {
     id: u64,
     positions: Vec<Vec<f64>>,
+    /// Each particle's personal best fitness ([`Objective::evaluate_against`]).
+    incumbents: Vec<f64>,
     /// Particle indices in hand-out order (longest expected evaluation first).
     order: Vec<usize>,
     /// Next slot of `order` to claim.
@@ -154,7 +156,10 @@ impl<'a, O: Objective> Evaluator<'a, O> {
     /// Evaluates every position; returns early with [`BatchOutcome::Stopped`]
     /// when the stop flag is raised (evaluations already running finish in
     /// the background and are discarded).
-    pub(crate) fn evaluate(&mut self, positions: &[Vec<f64>]) -> Result<BatchOutcome> {
+    /// `incumbents[i]` is particle i's personal best fitness.
+    pub(crate) fn evaluate(&mut self, positions: &[Vec<f64>], incumbents: &[f64]) -> Result<BatchOutcome> {
+        // A missing incumbent (a caller's mistake) is the worst value: every score counts.
+        let incumbent = |particle: usize| incumbents.get(particle).copied().unwrap_or(f64::NAN);
         let stop_requested = self.stop_requested();
         let stop = self.stop;
         match &mut self.mode {
@@ -167,7 +172,7 @@ impl<'a, O: Objective> Evaluator<'a, O> {
                     if stop.is_some_and(|s| s.load(Ordering::Relaxed)) {
                         return Ok(BatchOutcome::Stopped);
                     }
-                    let e = catch_unwind(AssertUnwindSafe(|| objective.evaluate(worker, x)))
+                    let e = catch_unwind(AssertUnwindSafe(|| objective.evaluate_against(worker, x, incumbent(particle))))
                         .map_err(|payload| PsoError::EvaluationPanicked {
                             particle,
                             message: panic_message(payload.as_ref()),
@@ -189,6 +194,7 @@ impl<'a, O: Objective> Evaluator<'a, O> {
                 let batch = Arc::new(Batch {
                     id: *next_id,
                     positions: positions.to_vec(),
+                    incumbents: (0..positions.len()).map(incumbent).collect(),
                     order: longest_first(last_cost),
                     next: AtomicUsize::new(0),
                     abandon: AtomicBool::new(false),
@@ -295,9 +301,9 @@ fn worker_loop<O: Objective>(
                 break;
             };
             // `order` is a permutation of the batch's particle indices.
-            let x = &batch.positions[particle];
+            let (x, incumbent) = (&batch.positions[particle], batch.incumbents[particle]);
             let started = Instant::now();
-            let evaluation = catch_unwind(AssertUnwindSafe(|| objective.evaluate(&mut worker, x)))
+            let evaluation = catch_unwind(AssertUnwindSafe(|| objective.evaluate_against(&mut worker, x, incumbent)))
                 .map_err(|payload| panic_message(payload.as_ref()));
             let reply = Reply {
                 batch: batch.id,
@@ -382,13 +388,13 @@ mod tests {
             let mut evaluator = Evaluator::start(scope, &objective, 2, None).unwrap();
             // Nothing measured yet: index order, which starts the long particles late.
             assert_eq!(
-                batch_results(evaluator.evaluate(&positions).unwrap()),
+                batch_results(evaluator.evaluate(&positions, &[]).unwrap()),
                 expected
             );
             objective.started.lock().unwrap().clear();
 
             assert_eq!(
-                batch_results(evaluator.evaluate(&positions).unwrap()),
+                batch_results(evaluator.evaluate(&positions, &[]).unwrap()),
                 expected
             );
             // The two long particles (2: 60 ms, 4: 40 ms) are claimed before any

@@ -135,6 +135,18 @@ pub trait Objective: Sync {
     /// Evaluates one position (`x.len() == dim()`, inside `bounds()` unless the
     /// seed variant runs with [`crate::BoundHandling::Unconfined`]).
     fn evaluate(&self, worker: &mut Self::Worker, x: &[f64]) -> Evaluation;
+
+    /// [`Objective::evaluate`] for a particle whose personal best fitness is
+    /// `incumbent`. The swarm moves on personal bests alone (the global best and
+    /// the informants' bests are personal bests), so a score not better than
+    /// `incumbent` changes nothing but the iteration's statistics: an objective
+    /// whose score is the worst of several runs may stop after a first run that
+    /// is already not better (see the walking objective's step check). The
+    /// default ignores `incumbent`.
+    fn evaluate_against(&self, worker: &mut Self::Worker, x: &[f64], incumbent: f64) -> Evaluation {
+        let _ = incumbent;
+        self.evaluate(worker, x)
+    }
 }
 
 /// What the optimiser needs to know about an objective, recorded in the run

@@ -358,7 +358,8 @@ impl<'a, O: Objective> Pso<'a, O> {
             timing.swarm_update += t.elapsed();
 
             let t = Instant::now();
-            let outcome = evaluator.evaluate(self.swarm.ask())?;
+            let incumbents = self.swarm.personal_best_fitness().to_vec();
+            let outcome = evaluator.evaluate(self.swarm.ask(), &incumbents)?;
             let batch_time = t.elapsed();
             timing.evaluation += batch_time;
             let evaluations = match outcome {

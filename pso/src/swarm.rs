@@ -299,6 +299,12 @@ impl Swarm {
         &self.velocities
     }
 
+    /// Each particle's personal best fitness (the worst value before its first
+    /// evaluation).
+    pub fn personal_best_fitness(&self) -> &[f64] {
+        &self.best_fitness
+    }
+
     /// The positions to evaluate next, one per particle. Moves the swarm first
     /// if the current positions have already been evaluated; calling it twice
     /// without a `tell` in between returns the same positions.
