@@ -76,6 +76,8 @@ type StartReport = std::result::Result<(), PsoError>;
 pub(crate) struct Evaluator<'a, O: Objective> {
     mode: Mode<'a, O>,
     stop: Option<&'a AtomicBool>,
+    /// The objective's worst fitness, the incumbent of a particle given none.
+    worst: f64,
 }
 
 enum Mode<'a, O: Objective> {
@@ -108,6 +110,7 @@ impl<'a, O: Objective> Evaluator<'a, O> {
             return Ok(Evaluator {
                 mode: Mode::Inline { objective, worker },
                 stop,
+                worst: objective.goal().worst(),
             });
         }
         let (reply_tx, replies) = mpsc::channel::<Reply>();
@@ -146,6 +149,7 @@ impl<'a, O: Objective> Evaluator<'a, O> {
                 last_cost: Vec::new(),
             },
             stop,
+            worst: objective.goal().worst(),
         })
     }
 
@@ -158,8 +162,9 @@ impl<'a, O: Objective> Evaluator<'a, O> {
     /// the background and are discarded).
     /// `incumbents[i]` is particle i's personal best fitness.
     pub(crate) fn evaluate(&mut self, positions: &[Vec<f64>], incumbents: &[f64]) -> Result<BatchOutcome> {
-        // A missing incumbent (a caller's mistake) is the worst value: every score counts.
-        let incumbent = |particle: usize| incumbents.get(particle).copied().unwrap_or(f64::NAN);
+        // A particle without an incumbent gets the worst fitness: every score counts.
+        let worst = self.worst;
+        let incumbent = |particle: usize| incumbents.get(particle).copied().unwrap_or(worst);
         let stop_requested = self.stop_requested();
         let stop = self.stop;
         match &mut self.mode {
