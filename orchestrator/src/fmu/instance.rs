@@ -84,20 +84,54 @@ fn resolve<T: Copy, E>(field: &Result<T, E>, name: &'static str, missing: &mut V
     }
 }
 
-/// The function pointers, all present (checked by [`CsInstance::new`]).
-#[derive(Clone, Copy)]
-struct Calls {
-    free_instance: unsafe extern "C" fn(fmi2Component),
-    setup_experiment: unsafe extern "C" fn(fmi2Component, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean, fmi2Real) -> fmi2Status,
-    enter_initialization_mode: unsafe extern "C" fn(fmi2Component) -> fmi2Status,
-    exit_initialization_mode: unsafe extern "C" fn(fmi2Component) -> fmi2Status,
-    terminate: unsafe extern "C" fn(fmi2Component) -> fmi2Status,
-    reset: unsafe extern "C" fn(fmi2Component) -> fmi2Status,
-    get_real: unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Real) -> fmi2Status,
-    set_real: unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Real) -> fmi2Status,
-    set_integer: unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Integer) -> fmi2Status,
-    set_boolean: unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Boolean) -> fmi2Status,
-    do_step: unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status,
+/// Declares [`Calls`], the function pointers this master uses, from one list of
+/// `field = fmi2Symbol: signature`, and [`Calls::resolve`], which takes each from the binding
+/// the `fmi` crate loaded. One list, so a function cannot be declared and not resolved.
+macro_rules! fmi_calls {
+    ($($field:ident = $symbol:ident: $signature:ty;)*) => {
+        /// The function pointers, all present (checked by [`Calls::resolve`]).
+        #[derive(Clone, Copy)]
+        struct Calls {
+            $($field: $signature,)*
+        }
+
+        impl Calls {
+            /// Every function of the list from `library`, or the names of all that it lacks
+            /// (each is looked up before any is found missing, so that all are named).
+            fn resolve(library: &binding::Fmi2Binding) -> Result<Calls, Vec<&'static str>> {
+                let mut missing = Vec::new();
+                $(let $field = resolve(&library.$symbol, stringify!($symbol), &mut missing);)*
+                match ($($field,)*) {
+                    ($(Some($field),)*) => Ok(Calls { $($field,)* }),
+                    _ => Err(missing),
+                }
+            }
+        }
+    };
+}
+
+fmi_calls! {
+    get_version = fmi2GetVersion: unsafe extern "C" fn() -> *const std::ffi::c_char;
+    instantiate = fmi2Instantiate: unsafe extern "C" fn(
+        binding::fmi2String, binding::fmi2Type, binding::fmi2String, binding::fmi2String,
+        *const binding::fmi2CallbackFunctions, fmi2Boolean, fmi2Boolean,
+    ) -> fmi2Component;
+    free_instance = fmi2FreeInstance: unsafe extern "C" fn(fmi2Component);
+    setup_experiment = fmi2SetupExperiment:
+        unsafe extern "C" fn(fmi2Component, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean, fmi2Real) -> fmi2Status;
+    enter_initialization_mode = fmi2EnterInitializationMode: unsafe extern "C" fn(fmi2Component) -> fmi2Status;
+    exit_initialization_mode = fmi2ExitInitializationMode: unsafe extern "C" fn(fmi2Component) -> fmi2Status;
+    terminate = fmi2Terminate: unsafe extern "C" fn(fmi2Component) -> fmi2Status;
+    reset = fmi2Reset: unsafe extern "C" fn(fmi2Component) -> fmi2Status;
+    get_real = fmi2GetReal:
+        unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Real) -> fmi2Status;
+    set_real = fmi2SetReal:
+        unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Real) -> fmi2Status;
+    set_integer = fmi2SetInteger:
+        unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Integer) -> fmi2Status;
+    set_boolean = fmi2SetBoolean:
+        unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Boolean) -> fmi2Status;
+    do_step = fmi2DoStep: unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status;
 }
 
 /// An instantiated FMI 2.0 Co-Simulation slave. Not `Send` (it holds the raw component):
@@ -117,43 +151,11 @@ impl CsInstance {
     /// `instance_name` with the `fmi` crate's callbacks (its logger, calloc, free).
     pub fn new(import: &Fmi2Import, model_identifier: &str, instance_name: &str) -> Result<Self, String> {
         let library = import.binding(model_identifier).map_err(|e| format!("cannot load the library: {e}"))?;
-        let mut missing = Vec::new();
-        let m = &mut missing;
-        let get_version = resolve(&library.fmi2GetVersion, "fmi2GetVersion", m);
-        let instantiate = resolve(&library.fmi2Instantiate, "fmi2Instantiate", m);
-        let free_instance = resolve(&library.fmi2FreeInstance, "fmi2FreeInstance", m);
-        let setup_experiment = resolve(&library.fmi2SetupExperiment, "fmi2SetupExperiment", m);
-        let enter_initialization_mode = resolve(&library.fmi2EnterInitializationMode, "fmi2EnterInitializationMode", m);
-        let exit_initialization_mode = resolve(&library.fmi2ExitInitializationMode, "fmi2ExitInitializationMode", m);
-        let terminate = resolve(&library.fmi2Terminate, "fmi2Terminate", m);
-        let reset = resolve(&library.fmi2Reset, "fmi2Reset", m);
-        let get_real = resolve(&library.fmi2GetReal, "fmi2GetReal", m);
-        let set_real = resolve(&library.fmi2SetReal, "fmi2SetReal", m);
-        let set_integer = resolve(&library.fmi2SetInteger, "fmi2SetInteger", m);
-        let set_boolean = resolve(&library.fmi2SetBoolean, "fmi2SetBoolean", m);
-        let do_step = resolve(&library.fmi2DoStep, "fmi2DoStep", m);
-        // Every function is looked up before any is found missing, so that all are named.
-        let calls = (|| {
-            Some(Calls {
-                free_instance: free_instance?,
-                setup_experiment: setup_experiment?,
-                enter_initialization_mode: enter_initialization_mode?,
-                exit_initialization_mode: exit_initialization_mode?,
-                terminate: terminate?,
-                reset: reset?,
-                get_real: get_real?,
-                set_real: set_real?,
-                set_integer: set_integer?,
-                set_boolean: set_boolean?,
-                do_step: do_step?,
-            })
-        })();
-        let (Some(get_version), Some(instantiate), Some(calls)) = (get_version, instantiate, calls) else {
-            return Err(format!("the library does not export {}", missing.join(", ")));
-        };
+        let calls = Calls::resolve(&library)
+            .map_err(|missing| format!("the library does not export {}", missing.join(", ")))?;
         // SAFETY: fmi2GetVersion takes no argument and returns a static C string (or, from a
         // broken FMU, null: checked).
-        let version = unsafe { get_version() };
+        let version = unsafe { (calls.get_version)() };
         let version = if version.is_null() {
             None
         } else {
@@ -172,7 +174,7 @@ impl CsInstance {
         // C layout of fmi2CallbackFunctions (repr(C), the `fmi` crate's own) and is kept alive
         // as long as the component.
         let component = unsafe {
-            instantiate(
+            (calls.instantiate)(
                 name.as_ptr(),
                 binding::fmi2Type_fmi2CoSimulation,
                 guid.as_ptr(),
