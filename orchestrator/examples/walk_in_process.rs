@@ -6,7 +6,7 @@
 use std::path::{Path, PathBuf};
 
 use orchestrator::system::{resolve, SystemDescription};
-use orchestrator::{locate, monolithic, plots, simulate};
+use orchestrator::{monolithic, plots, simulate};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
@@ -25,11 +25,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
 
     let heel_strike = plots::first_heel_strike(recorder, 1.0, 50.0).unwrap_or(0.0);
-    let overlay = match locate::default_data_dir() {
-        Some(dir) => Some(plots::NormativeOverlay::load(&dir, 1.0, heel_strike)?),
-        None => None,
-    };
-    plots::joint_angles(&out_dir.join("walk_joint_angles.png"), "walking (in process)", recorder, overlay.as_ref())?;
+    let overlay = plots::NormativeOverlay { cycle: plots::NormativeCycle::winter2009()?, period: 1.0, heel_strike };
+    plots::joint_angles(&out_dir.join("walk_joint_angles.png"), "walking (in process)", recorder, Some(&overlay))?;
     plots::impedance(&out_dir.join("walk_impedance.png"), "θref, k, b", recorder, None)?;
     let poses = plots::poses(recorder, 0.1)?;
     plots::stick_figures(&out_dir.join("walk_stick_figures.png"), "every 0.1 s", &poses, 0.0)?;

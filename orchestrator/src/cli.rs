@@ -21,7 +21,7 @@ pub struct ScenarioArgs {
     /// Directory with body.fmu and controller.fmu (default: <workspace>/target/fmu).
     #[arg(long)]
     pub fmu_dir: Option<PathBuf>,
-    /// Reference data (Winter's gait cycle; default: <workspace>/../shared/data).
+    /// Directory with another winter2009_gait_cycle.csv (default: the built-in copy of Winter's cycle).
     #[arg(long)]
     pub data_dir: Option<PathBuf>,
     /// Controller parameters (JSON keyed by controller parameter names), walk only.
@@ -39,7 +39,7 @@ pub fn run_scenario(args: ScenarioArgs) -> Result<(), Error> {
     let walk = args.scenario == ScenarioKind::Walk;
     let options = ScenarioOptions {
         fmu_dir: args.fmu_dir.unwrap_or_else(locate::default_fmu_dir),
-        data_dir: args.data_dir.or_else(locate::default_data_dir),
+        normative: crate::plots::NormativeCycle::from_dir_or_builtin(args.data_dir.as_deref())?,
         out_dir: args.out_dir,
         params: args.params,
         step: args.step,
@@ -63,11 +63,9 @@ pub fn run_scenario(args: ScenarioArgs) -> Result<(), Error> {
         );
     }
     // Heel strikes and the correlation of a steady stride with Winter's (see `gait`).
-    if let (true, Some(dir)) = (walk, &options.data_dir) {
-        if let Ok(cycle) = crate::plots::NormativeCycle::load(dir) {
-            let summary = crate::gait::analyse(&simulation.recorder, &cycle, &crate::gait::GaitOptions::default())?;
-            print_gait(&summary);
-        }
+    if walk {
+        let summary = crate::gait::analyse(&simulation.recorder, &options.normative, &crate::gait::GaitOptions::default())?;
+        print_gait(&summary);
     }
     for file in &report.files {
         println!("wrote {}", file.display());
@@ -112,7 +110,8 @@ pub struct OptimizeArgs {
     /// Directory with body.fmu and controller.fmu (default: <workspace>/target/fmu).
     #[arg(long)]
     pub fmu_dir: Option<PathBuf>,
-    /// Reference data for the best gait's plots (default: <workspace>/../shared/data).
+    /// Directory with another winter2009_gait_cycle.csv for the best gait's plots and analysis
+    /// (default: the built-in copy of Winter's cycle).
     #[arg(long)]
     pub data_dir: Option<PathBuf>,
     /// Longest walking run (s).
@@ -144,6 +143,8 @@ fn pso_error(e: pso::PsoError) -> Error {
 pub fn run_optimize(args: OptimizeArgs) -> Result<(), Error> {
     use crate::optimize::{ObjectiveSettings, WalkingObjective};
 
+    // Read before the run, so that a bad --data-dir fails now and not after the optimisation.
+    let normative = crate::plots::NormativeCycle::from_dir_or_builtin(args.data_dir.as_deref())?;
     let (objective, dir, resumed) = match &args.resume {
         Some(path) => {
             let dir = pso::RunDir::open(path).map_err(pso_error)?;
@@ -222,8 +223,7 @@ pub fn run_optimize(args: OptimizeArgs) -> Result<(), Error> {
     fitness_plot(&run_path, outcome.history())?;
     if let Some(best) = outcome.best() {
         println!("best fitness {:.6} (iteration {}, particle {})", best.fitness, best.iteration, best.particle);
-        let data_dir = args.data_dir.clone().or_else(locate::default_data_dir);
-        let summary = best_gait(&objective, &best.position, &run_path.join("best"), data_dir)?;
+        let summary = best_gait(&objective, &best.position, &run_path.join("best"), &normative)?;
         add_summary_to_best_json(&run_path, &summary)?;
     }
     Ok(())
@@ -324,7 +324,8 @@ pub struct BenchArgs {
     /// Directory with body.fmu and controller.fmu (default: <workspace>/target/fmu).
     #[arg(long)]
     pub fmu_dir: Option<PathBuf>,
-    /// Reference data for the best gait's analysis (default: <workspace>/../shared/data).
+    /// Directory with another winter2009_gait_cycle.csv for the best gait's analysis (default:
+    /// the built-in copy of Winter's cycle).
     #[arg(long)]
     pub data_dir: Option<PathBuf>,
     /// Keep the runs and `bench.json` here (must not exist; default: a temporary directory).
@@ -589,6 +590,7 @@ pub fn run_bench(args: BenchArgs) -> Result<(), Error> {
         check_step_ratio: args.check.ratio(),
     };
     let objective = WalkingObjective::new(settings)?;
+    let normative = crate::plots::NormativeCycle::from_dir_or_builtin(args.data_dir.as_deref())?;
     // A temporary directory lives (and is removed) with `temporary`.
     let (out_dir, temporary) = match &args.out_dir {
         Some(dir) => {
@@ -638,8 +640,7 @@ pub fn run_bench(args: BenchArgs) -> Result<(), Error> {
             report.peak_resident_mib.map_or("unknown".to_owned(), |m| format!("{m:.1} MiB"))
         );
         if let Some(best) = outcome.best() {
-            let data_dir = args.data_dir.clone().or_else(locate::default_data_dir);
-            let summary = best_gait(&objective, &best.position, &dir.join("best"), data_dir)?;
+            let summary = best_gait(&objective, &best.position, &dir.join("best"), &normative)?;
             add_summary_to_best_json(&dir, &summary)?;
             report.best = Some(summary);
         }
@@ -748,9 +749,8 @@ pub struct BestSummary {
     pub mean_speed_mps: f64,
     #[serde(rename = "positive_work_J")]
     pub positive_work_j: f64,
-    /// Heel strikes, alternation and one steady cycle against Winter's (absent without the
-    /// reference data).
-    pub gait: Option<crate::gait::GaitSummary>,
+    /// Heel strikes, alternation and one steady cycle against Winter's.
+    pub gait: crate::gait::GaitSummary,
     /// The same parameters re-run at half the communication step (and so half the body's
     /// internal step): a gait that only works at the optimised step exploits integration
     /// error rather than walking.
@@ -789,7 +789,7 @@ fn best_gait(
     objective: &crate::optimize::WalkingObjective,
     position: &[f64],
     dir: &std::path::Path,
-    data_dir: Option<PathBuf>,
+    normative: &crate::plots::NormativeCycle,
 ) -> Result<BestSummary, Error> {
     std::fs::create_dir_all(dir).map_err(|e| Error::io(format!("creating {}", dir.display()), e))?;
     let params_path = dir.join("params.json");
@@ -811,31 +811,25 @@ fn best_gait(
         m.torque_active,
         m.mean_speed()
     );
-    let normative = data_dir.as_deref().and_then(|d| crate::plots::NormativeCycle::load(d).ok());
-    let gait = match &normative {
-        Some(cycle) => Some(crate::gait::analyse(&recorder, cycle, &crate::gait::GaitOptions::default())?),
-        None => None,
-    };
-    if let Some(g) = &gait {
-        print_gait(g);
-    }
+    let gait = crate::gait::analyse(&recorder, normative, &crate::gait::GaitOptions::default())?;
+    print_gait(&gait);
     // The overlay is aligned on the steady cycle's heel strike, at its stride time.
     let frequency = 1.0;
-    let (period, heel_strike) = match gait.as_ref().and_then(|g| g.cycle.as_ref()) {
+    let (period, heel_strike) = match gait.cycle.as_ref() {
         Some(c) => (c.duration_s, c.start_s),
         None => (1.0 / frequency, crate::plots::first_heel_strike(&recorder, 1.0, 50.0).unwrap_or(0.0)),
     };
-    let overlay = normative.map(|cycle| crate::plots::NormativeOverlay {
-        cycle,
+    let overlay = crate::plots::NormativeOverlay {
+        cycle: normative.clone(),
         period,
         heel_strike,
-    });
-    crate::plots::joint_angles(&dir.join("walk_joint_angles.png"), "best gait", &recorder, overlay.as_ref())?;
+    };
+    crate::plots::joint_angles(&dir.join("walk_joint_angles.png"), "best gait", &recorder, Some(&overlay))?;
     crate::plots::impedance(&dir.join("walk_impedance.png"), "best gait: θref, k, b", &recorder, None)?;
     let poses = crate::plots::poses(&recorder, 0.1)?;
     crate::plots::stick_figures(&dir.join("walk_stick_figures.png"), "best gait, every 0.1 s", &poses, 0.0)?;
     crate::plots::animation_html(&dir.join("walk_animation.html"), "best gait", &crate::plots::poses(&recorder, 0.02)?, 0.0)?;
-    if let Some(cycle) = gait.as_ref().and_then(|g| g.cycle.as_ref()) {
+    if let Some(cycle) = gait.cycle.as_ref() {
         // One steady stride every 0.05 s, spread 0.4 m apart so that the figures do not overlap.
         let stride: Vec<_> = crate::plots::poses(&recorder, 0.05)?
             .into_iter()

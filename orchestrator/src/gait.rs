@@ -281,23 +281,7 @@ mod tests {
     use super::*;
 
     fn winter() -> NormativeCycle {
-        let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/data/winter2009_gait_cycle.csv"));
-        match text {
-            Ok(text) => NormativeCycle::parse(&text, "winter2009_gait_cycle.csv").expect("parse"),
-            // Outside this checkout's layout: a synthetic cycle with the same shape rules.
-            Err(_) => {
-                let fractions: Vec<f64> = (0..=50).map(|i| i as f64 / 50.0).collect();
-                let angle = |phase: f64, a: f64| a * (std::f64::consts::TAU * phase).sin();
-                NormativeCycle::from_samples(
-                    fractions.clone(),
-                    [
-                        fractions.iter().map(|&f| angle(f, 0.4)).collect(),
-                        fractions.iter().map(|&f| -angle(f + 0.25, 0.5).abs()).collect(),
-                        fractions.iter().map(|&f| angle(f + 0.1, 0.2)).collect(),
-                    ],
-                )
-            }
-        }
+        NormativeCycle::winter2009().expect("the built-in cycle")
     }
 
     #[test]

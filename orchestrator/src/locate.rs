@@ -1,4 +1,4 @@
-//! Finding the built FMUs and the reference data without being told.
+//! Finding the built FMUs without being told.
 
 use std::path::{Path, PathBuf};
 
@@ -32,10 +32,4 @@ pub fn default_fmu_dir() -> PathBuf {
         return root.join("target").join("fmu");
     }
     PathBuf::from("target").join("fmu")
-}
-
-/// The reference data directory: `<workspace root>/../shared/data`, if it exists.
-pub fn default_data_dir() -> Option<PathBuf> {
-    let dir = workspace_root()?.join("..").join("shared").join("data");
-    dir.is_dir().then_some(dir)
 }

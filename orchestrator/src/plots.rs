@@ -260,6 +260,23 @@ pub struct NormativeCycle {
 }
 
 impl NormativeCycle {
+    /// Winter's cycle as built into the controller crate
+    /// ([`fmu_controller::normative::WINTER2009_GAIT_CYCLE_CSV`], a copy of the project's
+    /// `shared/data/winter2009_gait_cycle.csv`), so that plots and gait analysis have it in
+    /// any checkout.
+    pub fn winter2009() -> Result<Self, Error> {
+        Self::parse(fmu_controller::normative::WINTER2009_GAIT_CYCLE_CSV, "the built-in winter2009_gait_cycle.csv")
+    }
+
+    /// `<data_dir>/winter2009_gait_cycle.csv` when a directory is given (an error if it cannot
+    /// be read: the user asked for it), else the built-in [`NormativeCycle::winter2009`].
+    pub fn from_dir_or_builtin(data_dir: Option<&Path>) -> Result<Self, Error> {
+        match data_dir {
+            Some(dir) => Self::load(dir),
+            None => Self::winter2009(),
+        }
+    }
+
     /// Reads `<data_dir>/winter2009_gait_cycle.csv`.
     pub fn load(data_dir: &Path) -> Result<Self, Error> {
         let path = data_dir.join("winter2009_gait_cycle.csv");
@@ -279,11 +296,6 @@ impl NormativeCycle {
         }
         let cycle = gait.cycle_percent.iter().map(|percent| percent / 100.0).collect();
         Ok(NormativeCycle { cycle, angles: gait.angles })
-    }
-
-    /// From samples: cycle fractions (increasing, in [0, 1]) and hip, knee, ankle angles (rad).
-    pub fn from_samples(cycle: Vec<f64>, angles: [Vec<f64>; 3]) -> Self {
-        NormativeCycle { cycle, angles }
     }
 
     /// Cycle fraction (0 = heel strike, 1 = next heel strike) of each sample.
@@ -308,15 +320,6 @@ pub struct NormativeOverlay {
 }
 
 impl NormativeOverlay {
-    /// Reads `winter2009_gait_cycle.csv` from `data_dir` (see [`NormativeCycle::load`]).
-    pub fn load(data_dir: &Path, period: f64, heel_strike: f64) -> Result<Self, Error> {
-        Ok(NormativeOverlay {
-            cycle: NormativeCycle::load(data_dir)?,
-            period,
-            heel_strike,
-        })
-    }
-
     /// The normative angle of joint type `joint` (0 hip, 1 knee, 2 ankle) at `times`.
     pub fn curve(&self, joint: usize, times: &[f64]) -> Vec<f64> {
         times

@@ -87,8 +87,8 @@ pub fn passive_description(kind: ScenarioKind, fmu_dir: &Path) -> SystemDescript
 #[derive(Debug, Clone)]
 pub struct ScenarioOptions {
     pub fmu_dir: PathBuf,
-    /// Winter's data; `None`: plots without the normative overlay.
-    pub data_dir: Option<PathBuf>,
+    /// Winter's normative cycle, overlaid on the walking joint angles.
+    pub normative: plots::NormativeCycle,
     pub out_dir: PathBuf,
     /// Controller parameter JSON (walk only).
     pub params: Option<PathBuf>,
@@ -147,28 +147,18 @@ pub fn run(kind: ScenarioKind, options: &ScenarioOptions) -> Result<ScenarioRepo
     let title = format!("{name}: {}", kind.title());
     match kind {
         ScenarioKind::Walk => {
-            let overlay = match &options.data_dir {
-                None => {
-                    warnings.push("no reference data directory found: joint angles are plotted without Winter's curves (use --data-dir)".into());
-                    None
-                }
-                Some(dir) => {
-                    let period = 1.0 / gait_frequency(&system);
-                    let heel_strike = plots::first_heel_strike(recorder, 1.0, 50.0).unwrap_or_else(|| {
-                        warnings.push("no right heel strike found after 1 s: Winter's curves start at t = 0".into());
-                        0.0
-                    });
-                    match plots::NormativeOverlay::load(dir, period, heel_strike) {
-                        Ok(overlay) => Some(overlay),
-                        Err(e) => {
-                            warnings.push(format!("{e}: joint angles are plotted without Winter's curves"));
-                            None
-                        }
-                    }
-                }
+            let period = 1.0 / gait_frequency(&system);
+            let heel_strike = plots::first_heel_strike(recorder, 1.0, 50.0).unwrap_or_else(|| {
+                warnings.push("no right heel strike found after 1 s: Winter's curves start at t = 0".into());
+                0.0
+            });
+            let overlay = plots::NormativeOverlay {
+                cycle: options.normative.clone(),
+                period,
+                heel_strike,
             };
             let path = options.out_dir.join("walk_joint_angles.png");
-            plots::joint_angles(&path, &title, recorder, overlay.as_ref())?;
+            plots::joint_angles(&path, &title, recorder, Some(&overlay))?;
             files.push(path);
             let path = options.out_dir.join("walk_impedance.png");
             plots::impedance(&path, "θref, stiffness and damping per joint", recorder, None)?;
@@ -257,10 +247,10 @@ mod tests {
         let recorder = &simulation.recorder;
         assert_eq!(recorder.len(), 1201);
         let dir = tempfile::tempdir().expect("tempdir");
-        let overlay = crate::locate::default_data_dir()
-            .map(|d| plots::NormativeOverlay::load(&d, 1.0, 0.0).expect("Winter data"));
+        let cycle = plots::NormativeCycle::winter2009().expect("Winter data");
+        let overlay = plots::NormativeOverlay { cycle, period: 1.0, heel_strike: 0.0 };
         let out = |name: &str| dir.path().join(name);
-        plots::joint_angles(&out("angles.png"), "walk", recorder, overlay.as_ref()).expect("angles");
+        plots::joint_angles(&out("angles.png"), "walk", recorder, Some(&overlay)).expect("angles");
         plots::impedance(&out("impedance.png"), "impedance", recorder, Some((0.0, 1.0))).expect("impedance");
         let poses = plots::poses(recorder, 0.1).expect("poses");
         assert_eq!(poses.len(), 13);
@@ -277,11 +267,8 @@ mod tests {
 
     #[test]
     fn normative_overlay_wraps_and_negates_knee() {
-        let Some(dir) = crate::locate::default_data_dir() else {
-            eprintln!("no shared data directory: skipped");
-            return;
-        };
-        let overlay = plots::NormativeOverlay::load(&dir, 2.0, 0.5).expect("load");
+        let cycle = plots::NormativeCycle::winter2009().expect("the built-in cycle");
+        let overlay = plots::NormativeOverlay { cycle, period: 2.0, heel_strike: 0.5 };
         let at = |joint, t| overlay.curve(joint, &[t])[0];
         // One period later is the same point of the cycle.
         assert!((at(0, 0.7) - at(0, 2.7)).abs() < 1e-12);

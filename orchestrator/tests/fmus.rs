@@ -243,6 +243,37 @@ fn walk_scenario_writes_all_plots() {
     }
 }
 
+/// Winter's cycle is built in: run from a directory outside any checkout (where no
+/// `../shared/data` is found), the walk of the example gait is still compared with it.
+#[test]
+fn walk_scenario_compares_with_winter_from_any_directory() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let gait = concat!(env!("CARGO_MANIFEST_DIR"), "/gaits/eq10-seed1.json");
+    let output = Command::new(env!("CARGO_BIN_EXE_orchestrator"))
+        .args(["scenario", "walk", "--stop-time", "4", "--out-dir", "out", "--params", gait])
+        .current_dir(dir.path())
+        .env("ORCHESTRATOR_FMU_DIR", fmu_dir())
+        .output()
+        .expect("run orchestrator");
+    let (stdout, stderr) = (String::from_utf8_lossy(&output.stdout), String::from_utf8_lossy(&output.stderr));
+    assert!(output.status.success(), "{stderr}");
+    let line = stdout.lines().find(|l| l.starts_with("correlation with Winter: hip r = ")).unwrap_or_else(|| panic!("no correlation in:\n{stdout}"));
+    let hip: f64 = line["correlation with Winter: hip r = ".len()..].split(',').next().and_then(|r| r.trim().parse().ok()).expect("hip r");
+    // The example gait's hip follows Winter's closely (measured 0.973 over its steady stride).
+    assert!(hip > 0.9, "{line}");
+    assert!(dir.path().join("out/walk_joint_angles.png").is_file());
+    // A --data-dir without the file is an error, not a plot quietly without Winter's curves.
+    let missing = Command::new(env!("CARGO_BIN_EXE_orchestrator"))
+        .args(["scenario", "walk", "--stop-time", "0.1", "--out-dir", "out2", "--data-dir", "nowhere"])
+        .current_dir(dir.path())
+        .env("ORCHESTRATOR_FMU_DIR", fmu_dir())
+        .output()
+        .expect("run orchestrator");
+    let stderr = String::from_utf8_lossy(&missing.stderr);
+    assert!(!missing.status.success() && stderr.contains("winter2009_gait_cycle.csv"), "{stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+}
+
 /// A few particles and iterations through the real FMUs, on two worker threads.
 #[test]
 fn optimize_smoke_through_fmus() {
@@ -256,6 +287,10 @@ fn optimize_smoke_through_fmus() {
     for file in ["history.csv", "best.json", "best/params.json", "best/walk.csv"] {
         assert!(run.join(file).is_file(), "{file} missing");
     }
+    // The best gait's analysis against Winter's cycle is always there (the cycle is built in).
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(run.join("best/summary.json")).expect("summary")).expect("json");
+    assert!(summary["gait"]["heel_strikes_left"].is_array(), "{summary}");
     // The best parameters replay through `simulate --params`.
     let csv = dir.path().join("replay.csv");
     let replay = cli(&[

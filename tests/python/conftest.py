@@ -13,7 +13,6 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 TARGET = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
 FMU_DIR = TARGET / "fmu"
 RELEASE = TARGET / "release"
-DATA_DIR = ROOT.parent / "shared" / "data"
 
 JOINTS = ["hip_l", "knee_l", "ankle_l", "hip_r", "knee_r", "ankle_r"]
 

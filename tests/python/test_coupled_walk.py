@@ -127,7 +127,8 @@ def container_description(tmp_path, step):
             "output": outputs, "start": start}
 
 
-def container_run(tmp_path, body_fmu, controller_fmu, step, stop_time, sequential):
+def build_container(tmp_path, body_fmu, controller_fmu, step, sequential):
+    """The container FMU of body + controller that fmucontainer writes (its own C binary)."""
     work = tmp_path / f"container_{step}_{sequential}"
     work.mkdir()
     shutil.copy(body_fmu, work / "body.fmu")
@@ -141,6 +142,11 @@ def container_run(tmp_path, body_fmu, controller_fmu, step, stop_time, sequentia
     run_checked(args, cwd=work)
     container = work / f"walker_{step}.fmu"
     assert container.is_file(), "fmucontainer wrote no container FMU"
+    return container
+
+
+def container_run(tmp_path, body_fmu, controller_fmu, step, stop_time, sequential):
+    container = build_container(tmp_path, body_fmu, controller_fmu, step, sequential)
     return simulate_fmu(str(container), stop_time=stop_time, output_interval=step, output=WATCH)
 
 
@@ -162,3 +168,26 @@ def test_fmucontainer_agrees_with_orchestrator(tmp_path, body_fmu, controller_fm
     else:  # the parallel container's one-step torque delay: O(h), halving h halves it
         assert errors[-1] < 0.01, f"container and orchestrator joint angles differ by {errors[-1]} rad"
         assert 0.4 < errors[-1] / errors[0] < 0.6, errors
+
+
+def test_orchestrator_runs_a_third_party_fmu(tmp_path, body_fmu, controller_fmu):
+    """The master loads FMUs that are not ours: fmucontainer's container (its own C binary,
+    model description and resource layout) run alone by `orchestrator simulate` gives what
+    FMPy gets from it, and, being sequential, what our own two-FMU run gives."""
+    stop_time, step = 1.0, 1e-3
+    container = build_container(tmp_path, body_fmu, controller_fmu, step, sequential=True)
+    system = tmp_path / "container.toml"
+    system.write_text("\n".join([f"step = {step!r}", f"stop_time = {stop_time!r}",
+                                 f"record = {json.dumps([f'walker.{n}' for n in WATCH])}", "",
+                                 "[fmu.walker]", f"path = {json.dumps(str(container))}", ""]))
+    out = tmp_path / "container.csv"
+    run_checked([release_binary("orchestrator"), "simulate", "--system", system, "-o", out])
+    ours = np.genfromtxt(out, delimiter=",", names=True, deletechars="")
+    fmpy_run = simulate_fmu(str(container), stop_time=stop_time, output_interval=step, output=WATCH)
+    coupled = orchestrator_run(tmp_path, body_fmu, controller_fmu, step, stop_time)
+    assert len(ours) == len(fmpy_run) == len(coupled) == round(stop_time / step) + 1
+    for name in WATCH:
+        for other, label in ((fmpy_run, "FMPy"), (coupled, "our two-FMU run")):
+            error = float(np.max(np.abs(ours[name] - other[name])))
+            assert error < 1e-9, f"{name}: orchestrator on the container and {label} differ by {error}"
+    assert np.max(np.abs(ours["hip_l.angle"] - 0.06)) > 0.01  # a real motion
