@@ -1,7 +1,8 @@
 //! Parameters of the body model: everything a user may set before a run.
 //!
 //! The defaults are Winter's segment values for a 75 kg, 1.80 m subject (the same as van den
-//! Bogert's gait2d, `shared/data/anthropometry_75kg_180cm.csv`), the report's passive joint
+//! Bogert's gait2d, `data/anthropometry_75kg_180cm.csv`, a copy of the project's `shared/data` file that a test
+//! checks them against), the report's passive joint
 //! constants (Table 1) and a ground contact calibrated to the report's `bounce = 0.1`, `μ = 2`.
 //! [`BodyParams::validate`] rejects values that would make the model meaningless (a negative
 //! mass, a restitution outside (0, 1], ...) and names the offending parameter the way the FMU
@@ -455,5 +456,43 @@ impl BodyParams {
         finite("ground.height", self.ground_height)?;
         finite("gravity", self.gravity)?;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `data/anthropometry_75kg_180cm.csv` (a copy of the project's `shared/data` file).
+    const ANTHROPOMETRY_CSV: &str = include_str!("../data/anthropometry_75kg_180cm.csv");
+
+    /// The default segments are the table's values, digit for digit: the CSV's rows
+    /// (mass, length, com_x, com_y, inertia; thigh and shank com_y negative, down the
+    /// segment) and its contact-point line.
+    #[test]
+    fn default_segments_are_the_anthropometric_table() {
+        let row = |name: &str| -> Vec<f64> {
+            let line = ANTHROPOMETRY_CSV
+                .lines()
+                .find(|l| l.starts_with(&format!("{name},")))
+                .unwrap_or_else(|| panic!("no {name} row"));
+            line.split(',').skip(1).map(|v| v.trim().parse().expect("a number")).collect()
+        };
+        let s = SegmentParams::default();
+        let trunk = row("trunk");
+        assert_eq!((s.trunk.mass, s.trunk.com_y, s.trunk.inertia), (trunk[0], trunk[3], trunk[4]));
+        for (limb, name) in [(&s.thigh, "thigh"), (&s.shank, "shank")] {
+            let r = row(name);
+            assert_eq!((limb.mass, limb.length, -limb.com, limb.inertia), (r[0], r[1], r[3], r[4]), "{name}");
+        }
+        let foot = row("foot");
+        assert_eq!((s.foot.mass, s.foot.com_x, s.foot.com_y, s.foot.inertia), (foot[0], foot[2], foot[3], foot[4]));
+        // "# Foot contact points relative to the ankle joint (m): heel (-0.06, -0.07), toe (0.15, -0.07)."
+        let contacts = ANTHROPOMETRY_CSV.lines().find(|l| l.contains("contact points")).expect("contact line");
+        let numbers: Vec<f64> = contacts
+            .split(|c: char| !(c.is_ascii_digit() || c == '.' || c == '-'))
+            .filter_map(|t| t.parse().ok())
+            .collect();
+        assert_eq!(numbers, [s.foot.heel_x, s.foot.heel_y, s.foot.toe_x, s.foot.toe_y]);
     }
 }
