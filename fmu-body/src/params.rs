@@ -1,9 +1,9 @@
 //! Parameters of the body model: everything a user may set before a run.
 //!
 //! The defaults are Winter's segment values for a 75 kg, 1.80 m subject (the same as van den
-//! Bogert's gait2d, `data/anthropometry_75kg_180cm.csv`, a copy of the project's `shared/data` file that a test
-//! checks them against), the report's passive joint
-//! constants (Table 1) and a ground contact calibrated to the report's `bounce = 0.1`, `μ = 2`.
+//! Bogert's gait2d; `data/anthropometry_75kg_180cm.csv`, a copy of the project's `shared/data`
+//! file, which a test checks them against), the report's passive joint constants (Table 1) and
+//! a ground contact calibrated to the report's `bounce = 0.1`, `μ = 2`.
 //! [`BodyParams::validate`] rejects values that would make the model meaningless (a negative
 //! mass, a restitution outside (0, 1], ...) and names the offending parameter the way the FMU
 //! does, so that the FMI layer can pass the name straight through.
