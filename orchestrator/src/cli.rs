@@ -136,11 +136,40 @@ pub enum PsoVariant {
 
 static STOP: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
 
+/// How `orchestrator optimize` ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RunEnd {
+    Completed,
+    /// Stopped by Ctrl-C after checkpointing: exit status 130, the shell's for SIGINT.
+    Interrupted,
+}
+
+impl RunEnd {
+    pub fn exit_code(self) -> std::process::ExitCode {
+        match self {
+            RunEnd::Completed => std::process::ExitCode::SUCCESS,
+            RunEnd::Interrupted => std::process::ExitCode::from(130),
+        }
+    }
+}
+
+/// Ctrl-C handler: the first press asks the run to stop after the iteration in progress
+/// (which is then checkpointed, and the best so far written out); a second press exits at
+/// once, losing at most that iteration (the last checkpoint is complete: it is replaced
+/// atomically).
+fn on_interrupt() {
+    if STOP.swap(true, std::sync::atomic::Ordering::SeqCst) {
+        eprintln!("\ninterrupted again: exiting now; --resume continues from the last checkpoint");
+        std::process::exit(130);
+    }
+    eprintln!("\ninterrupted: finishing this iteration and checkpointing (Ctrl-C again to exit at once)");
+}
+
 fn pso_error(e: pso::PsoError) -> Error {
     Error::Optimize(e.to_string())
 }
 
-pub fn run_optimize(args: OptimizeArgs) -> Result<(), Error> {
+pub fn run_optimize(args: OptimizeArgs) -> Result<RunEnd, Error> {
     use crate::optimize::{ObjectiveSettings, WalkingObjective};
 
     // Read before the run, so that a bad --data-dir fails now and not after the optimisation.
@@ -173,7 +202,7 @@ pub fn run_optimize(args: OptimizeArgs) -> Result<(), Error> {
     let run_path = dir.path().to_owned();
 
     // Ctrl-C raises the stop flag: the run checkpoints and returns cleanly.
-    if let Err(e) = ctrlc::set_handler(|| STOP.store(true, std::sync::atomic::Ordering::SeqCst)) {
+    if let Err(e) = ctrlc::set_handler(on_interrupt) {
         eprintln!("warning: Ctrl-C will not checkpoint: {e}");
     }
 
@@ -215,9 +244,9 @@ pub fn run_optimize(args: OptimizeArgs) -> Result<(), Error> {
     bar.finish_and_clear();
     print_timing(&outcome.timing);
 
-    let status = match outcome.status {
-        pso::RunStatus::Completed => "completed",
-        pso::RunStatus::Interrupted => "interrupted (resume with --resume)",
+    let (status, end) = match outcome.status {
+        pso::RunStatus::Completed => ("completed", RunEnd::Completed),
+        pso::RunStatus::Interrupted => ("interrupted (resume with --resume)", RunEnd::Interrupted),
     };
     println!("{}: {status} after {} evaluations", run_path.display(), outcome.timing.evaluations);
     fitness_plot(&run_path, outcome.history())?;
@@ -226,7 +255,7 @@ pub fn run_optimize(args: OptimizeArgs) -> Result<(), Error> {
         let summary = best_gait(&objective, &best.position, &run_path.join("best"), &normative)?;
         add_summary_to_best_json(&run_path, &summary)?;
     }
-    Ok(())
+    Ok(end)
 }
 
 /// Prints where a run's time went, its peak memory and the machine's load.

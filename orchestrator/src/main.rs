@@ -1,7 +1,8 @@
 //! `orchestrator`: command-line front end of the co-simulation master.
 //!
 //! Every failure is printed as `error: ...` (with its causes) and exits with status 1;
-//! command-line mistakes exit with status 2 (clap's convention).
+//! command-line mistakes exit with status 2 (clap's convention); an optimisation stopped by
+//! Ctrl-C exits with 130 after checkpointing.
 
 // See lib.rs: errors are returned once per command.
 #![allow(clippy::result_large_err)]
@@ -74,16 +75,17 @@ struct SimulateArgs {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    let success = |()| ExitCode::SUCCESS;
     let result = match cli.command {
-        Command::Simulate(args) => run_simulate(args),
-        Command::Check { system } => run_check(&system),
-        Command::Inspect { fmu } => run_inspect(&fmu),
-        Command::Scenario(args) => cli::run_scenario(args),
-        Command::Optimize(args) => cli::run_optimize(args),
-        Command::BenchOptimize(args) => cli::run_bench(args),
+        Command::Simulate(args) => run_simulate(args).map(success),
+        Command::Check { system } => run_check(&system).map(success),
+        Command::Inspect { fmu } => run_inspect(&fmu).map(success),
+        Command::Scenario(args) => cli::run_scenario(args).map(success),
+        Command::Optimize(args) => cli::run_optimize(args).map(cli::RunEnd::exit_code),
+        Command::BenchOptimize(args) => cli::run_bench(args).map(success),
     };
     match result {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(code) => code,
         Err(error) => {
             eprintln!("error: {error}");
             let mut source = std::error::Error::source(&error);

@@ -75,3 +75,34 @@ fn sigkill_mid_run_then_resume_equals_an_uninterrupted_run() {
         serde_json::from_slice(&fs::read(whole.join("best.json")).expect("best.json")).expect("json");
     assert!(best["summary"]["time_s"].as_f64().is_some_and(|t| t > 0.0), "best.json has the gait summary: {best}");
 }
+
+/// Ctrl-C (SIGINT) in mid-run: the run finishes its iteration, checkpoints, writes the best so
+/// far and exits with status 130; resumed, it ends exactly like an uninterrupted run.
+#[test]
+fn sigint_checkpoints_exits_130_then_resume_equals_an_uninterrupted_run() {
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let whole = tmp.path().join("whole");
+    let interrupted = tmp.path().join("interrupted");
+    check(optimize(&whole).output().expect("run"));
+
+    let child = start_and_wait_for_first_checkpoint(&interrupted);
+    let sent = Command::new("kill").args(["-INT", &child.id().to_string()]).status().expect("kill -INT");
+    assert!(sent.success());
+    let output = child.wait_with_output().expect("wait");
+    assert_eq!(output.status.code(), Some(130), "{}", String::from_utf8_lossy(&output.stderr));
+    let at = checkpoint_iteration(&interrupted).expect("a checkpoint");
+    assert!(at < ITERATIONS, "interrupted after the last iteration ({at})");
+    // The best so far is written out for the user, and replaced by the resumed run's.
+    assert!(interrupted.join("best/params.json").is_file(), "no best so far after Ctrl-C");
+
+    let resumed = Command::new(EXE)
+        .args(["optimize", "--quiet", "--threads", "1", "--resume"])
+        .arg(&interrupted)
+        .output()
+        .expect("resume");
+    check(resumed);
+    for file in ["history.csv", "best.json", "best/params.json", "best/summary.json"] {
+        let read = |dir: &Path| fs::read(dir.join(file)).unwrap_or_else(|e| panic!("{file}: {e}"));
+        assert!(read(&whole) == read(&interrupted), "{file} differs after Ctrl-C and resume (stopped at iteration {at})");
+    }
+}
