@@ -116,14 +116,41 @@ fn package_fmus(root: &Path) -> Result<Vec<PathBuf>, String> {
         }
         let (built_name, fmi_name) = shared_library_name(fmu.model_identifier);
         let library_path = target.join("release").join(&built_name);
-        let library =
-            fs::read(&library_path).map_err(|e| format!("cannot read {}: {e}", library_path.display()))?;
+        let library = shipped_library(&library_path, &out_dir)?;
         let fmu_path = out_dir.join(format!("{}.fmu", fmu.model_identifier));
         write_fmu_archive(&fmu_path, &xml, &format!("binaries/{platform}/{fmi_name}"), &library)?;
         println!("{}", fmu_path.display());
         written.push(fmu_path);
     }
     Ok(written)
+}
+
+/// The library as the FMU ships it: without its debug information (`strip --strip-debug`,
+/// which keeps the symbol table, so profilers still name functions). The release profile
+/// builds with line tables for the instruction counters; in the FMU they were 85 % of the
+/// binary (6.8 of 8.0 MB) and most of the time every importer spent inflating it.
+/// `XTASK_KEEP_DEBUG=1` keeps them; without a `strip` program the library ships as built.
+fn shipped_library(library_path: &Path, scratch_dir: &Path) -> Result<Vec<u8>, String> {
+    let read = |path: &Path| fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()));
+    if std::env::var_os("XTASK_KEEP_DEBUG").is_some() {
+        return read(library_path);
+    }
+    let file_name = library_path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let stripped = scratch_dir.join(format!(".{file_name}.stripped"));
+    let status = Command::new("strip").arg("--strip-debug").arg("-o").arg(&stripped).arg(library_path).status();
+    let library = match status {
+        Ok(s) if s.success() => read(&stripped),
+        Ok(s) => {
+            eprintln!("xtask: `strip --strip-debug` failed ({s}): {} ships with its debug information", file_name);
+            read(library_path)
+        }
+        Err(e) => {
+            eprintln!("xtask: no `strip` program ({e}): {} ships with its debug information", file_name);
+            read(library_path)
+        }
+    };
+    let _ = fs::remove_file(&stripped);
+    library
 }
 
 /// Writes the zip atomically (temporary file, then rename) so a reader never sees half an FMU.
