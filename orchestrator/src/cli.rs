@@ -742,23 +742,26 @@ pub fn run_bench(args: BenchArgs) -> Result<(), Error> {
     Ok(())
 }
 
-/// fitness.png: best and mean fitness and metrics per iteration (report Fig 7).
+/// fitness.png: per iteration the max and mean of the fitness (and the best so far) and of
+/// the time, distance and torque (report Fig 7).
 fn fitness_plot(run_path: &std::path::Path, history: &[pso::IterationRecord]) -> Result<(), Error> {
     if history.is_empty() {
         return Ok(());
     }
     let iterations: Vec<f64> = history.iter().map(|r| r.iteration as f64).collect();
-    let mut curves = vec![(
-        "fitness".to_owned(),
-        history.iter().map(|r| r.best_fitness).collect(),
-        history.iter().map(|r| r.mean_fitness).collect(),
-    )];
+    let mut curves = vec![crate::plots::IterationCurves {
+        name: "fitness".to_owned(),
+        max: history.iter().map(|r| r.iteration_best_fitness).collect(),
+        mean: history.iter().map(|r| r.mean_fitness).collect(),
+        best_so_far: Some(history.iter().map(|r| r.best_fitness).collect()),
+    }];
     for (m, name) in crate::optimize::METRIC_NAMES.iter().enumerate().take(3) {
-        curves.push((
-            format!("{name} (max, mean)"),
-            history.iter().map(|r| r.metric_max.get(m).copied().unwrap_or(f64::NAN)).collect(),
-            history.iter().map(|r| r.metric_mean.get(m).copied().unwrap_or(f64::NAN)).collect(),
-        ));
+        curves.push(crate::plots::IterationCurves {
+            name: (*name).to_owned(),
+            max: history.iter().map(|r| r.metric_max.get(m).copied().unwrap_or(f64::NAN)).collect(),
+            mean: history.iter().map(|r| r.metric_mean.get(m).copied().unwrap_or(f64::NAN)).collect(),
+            best_so_far: None,
+        });
     }
     crate::plots::fitness_curves(&run_path.join("fitness.png"), &iterations, &curves)
 }

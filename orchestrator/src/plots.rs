@@ -218,30 +218,29 @@ pub fn impedance(path: &Path, title: &str, recorder: &Recorder, time_window: Opt
     draw_figure(path, title, 3, 3, &panels)
 }
 
-/// A fitness-history plot: one panel per column group (best and mean per iteration).
-pub fn fitness_curves(path: &Path, iterations: &[f64], curves: &[(String, Vec<f64>, Vec<f64>)]) -> Result<(), Error> {
+/// One panel of [`fitness_curves`]: a quantity's maximum and mean over each iteration's
+/// evaluations and, optionally, the best found so far.
+pub struct IterationCurves {
+    pub name: String,
+    pub max: Vec<f64>,
+    pub mean: Vec<f64>,
+    pub best_so_far: Option<Vec<f64>>,
+}
+
+/// The optimisation history, one panel per quantity (the report's Fig. 7).
+pub fn fitness_curves(path: &Path, iterations: &[f64], curves: &[IterationCurves]) -> Result<(), Error> {
     let panels: Vec<Panel<'_>> = curves
         .iter()
-        .map(|(name, best, mean)| Panel {
-            title: name.clone(),
-            x_label: "iteration".into(),
-            y_label: name.clone(),
-            lines: vec![
-                Line {
-                    label: "best".into(),
-                    x: iterations,
-                    y: best.clone(),
-                    color: RIGHT_COLOR,
-                    dashed: false,
-                },
-                Line {
-                    label: "mean".into(),
-                    x: iterations,
-                    y: mean.clone(),
-                    color: LEFT_COLOR,
-                    dashed: false,
-                },
-            ],
+        .map(|c| {
+            // The best so far first, so that the iteration's max is drawn over it where equal.
+            let mut lines: Vec<Line<'_>> = c
+                .best_so_far
+                .iter()
+                .map(|best| Line { label: "best so far".into(), x: iterations, y: best.clone(), color: REFERENCE_COLOR, dashed: false })
+                .collect();
+            lines.push(Line { label: "max of the iteration".into(), x: iterations, y: c.max.clone(), color: RIGHT_COLOR, dashed: false });
+            lines.push(Line { label: "mean of the iteration".into(), x: iterations, y: c.mean.clone(), color: LEFT_COLOR, dashed: false });
+            Panel { title: c.name.clone(), x_label: "iteration".into(), y_label: c.name.clone(), lines }
         })
         .collect();
     let columns = panels.len().clamp(1, 2);

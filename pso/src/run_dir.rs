@@ -33,10 +33,11 @@ use crate::swarm::{GlobalBest, IterationRecord, SwarmState};
 pub const FORMAT_VERSION: u32 = 1;
 
 /// Leading columns of `history.csv`; then `<metric>_max,<metric>_mean` per metric.
-pub const HISTORY_FIXED_COLUMNS: [&str; 5] = [
+pub const HISTORY_FIXED_COLUMNS: [&str; 6] = [
     "iteration",
     "evaluations",
     "best_fitness",
+    "iteration_best_fitness",
     "mean_fitness",
     "mean_velocity_norm",
 ];
@@ -360,6 +361,7 @@ impl HistoryWriter {
             record.iteration.to_string(),
             record.evaluations.to_string(),
             format_float(record.best_fitness),
+            format_float(record.iteration_best_fitness),
             format_float(record.mean_fitness),
             format_float(record.mean_speed),
         ];

@@ -93,6 +93,11 @@ pub struct IterationRecord {
     /// Best fitness so far.
     #[serde(with = "json_f64")]
     pub best_fitness: f64,
+    /// Best fitness among this iteration's evaluations (the maximum when maximising; the
+    /// goal's worst when none was finite): with `mean_fitness`, the report's Figure 7.
+    /// (Checkpoints written before it existed read as NaN.)
+    #[serde(with = "json_f64", default = "not_recorded")]
+    pub iteration_best_fitness: f64,
     /// Mean fitness of this iteration's evaluations, over the finite ones
     /// (NaN when none was finite).
     #[serde(with = "json_f64")]
@@ -388,6 +393,11 @@ impl Swarm {
             iteration: self.iteration,
             evaluations: self.evaluations,
             best_fitness: self.best.as_ref().map_or(goal.worst(), |b| b.fitness),
+            // Sanitised: each value is finite or the goal's worst.
+            iteration_best_fitness: self
+                .fitness
+                .iter()
+                .fold(goal.worst(), |best, &f| if goal.is_better(f, best) { f } else { best }),
             mean_fitness: finite_mean(self.fitness.iter().copied()),
             mean_speed: self.velocities.iter().map(|v| norm(v)).sum::<f64>() / n as f64,
             metric_max: (0..metric_count)
@@ -535,6 +545,11 @@ fn clamp_velocity(params: &SeedParams, bounds: &[(f64, f64)], v: &mut [f64]) {
 
 fn norm(v: &[f64]) -> f64 {
     v.iter().map(|a| a * a).sum::<f64>().sqrt()
+}
+
+/// The value of a history field that an older checkpoint did not record.
+fn not_recorded() -> f64 {
+    f64::NAN
 }
 
 fn finite_mean(values: impl Iterator<Item = f64>) -> f64 {
@@ -692,12 +707,21 @@ mod tests {
         assert_eq!(swarm.best_fitness[3], f64::NEG_INFINITY);
         assert_eq!(told.record.mean_fitness, 3.0, "mean over finite values");
         assert_eq!(told.record.metric_max, vec![3.0]);
+        assert_eq!(told.record.iteration_best_fitness, 3.0);
 
         // Equal fitness later is not an improvement.
         swarm.ask();
         let told = swarm.tell(&evals(&[3.0, 1.0, 1.0, 1.0])).unwrap();
         assert!(!told.improved);
         assert_eq!(swarm.best().unwrap().particle, 1);
+
+        // The iteration's own best is recorded, not the best so far.
+        swarm.ask();
+        let told = swarm.tell(&evals(&[0.5, 2.0, f64::NAN, -1.0])).unwrap();
+        assert_eq!((told.record.best_fitness, told.record.iteration_best_fitness), (3.0, 2.0));
+        swarm.ask();
+        let told = swarm.tell(&evals(&[f64::NAN; 4])).unwrap();
+        assert_eq!(told.record.iteration_best_fitness, f64::NEG_INFINITY, "none finite: the goal's worst");
     }
 
     #[test]

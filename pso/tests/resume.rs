@@ -224,7 +224,7 @@ fn run_files_have_the_documented_content() {
     let mut lines = history.lines();
     assert_eq!(
         lines.next().unwrap(),
-        "iteration,evaluations,best_fitness,mean_fitness,mean_velocity_norm,value_max,value_mean"
+        "iteration,evaluations,best_fitness,iteration_best_fitness,mean_fitness,mean_velocity_norm,value_max,value_mean"
     );
     let rows: Vec<Vec<f64>> = lines
         .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
@@ -233,11 +233,12 @@ fn run_files_have_the_documented_content() {
     for (k, row) in rows.iter().enumerate() {
         assert_eq!(row[0] as usize, k + 1);
         assert_eq!(row[1] as usize, 6 * (k + 1));
+        // Minimising: best so far <= this iteration's best <= its mean <= its worst.
         assert!(
-            row[2] <= row[3] && row[3] <= row[5],
-            "best <= mean <= max of the value metric"
+            row[2] <= row[3] && row[3] <= row[4] && row[4] <= row[6],
+            "best so far <= iteration best <= mean <= max of the value metric"
         );
-        assert_eq!(row[3], row[6], "fitness is the value metric here");
+        assert_eq!(row[4], row[7], "fitness is the value metric here");
     }
 
     let best = run.read_best().unwrap().unwrap();
