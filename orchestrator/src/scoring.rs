@@ -305,7 +305,8 @@ pub struct Fitness {
     pub target_speed: f64,
     /// Start-up time excluded from the target distance (s).
     pub startup_time: f64,
-    /// Longest run T_max (s).
+    /// Longest run T_max (s): the system's stop time, so that D* is the distance of walking at
+    /// v* after start-up for as long as the run may last.
     pub max_time: f64,
     /// Smallest torque integral used in the division (N·m·s).
     pub torque_floor: f64,
@@ -323,7 +324,12 @@ impl Fitness {
         }
     }
 
-    /// D* of `SpeedTarget` (m).
+    /// [`Fitness::new`] for runs of at most `stop_time` seconds (D* of `SpeedTarget` scales with it).
+    pub fn for_runs_of(kind: FitnessKind, stop_time: f64) -> Self {
+        Fitness { max_time: stop_time, ..Fitness::new(kind) }
+    }
+
+    /// D* of `SpeedTarget` (m): `v*·(T_max − start-up)`.
     pub fn target_distance(&self) -> f64 {
         self.target_speed * (self.max_time - self.startup_time).max(0.0)
     }
@@ -409,6 +415,9 @@ mod tests {
         // Slope at the peak is zero (numerically).
         let slope = (g(target + 1e-6) - g(target - 1e-6)) / 2e-6;
         assert!(slope.abs() < 1e-6, "{slope}");
+        // A shorter run aims at the same speed, so at a shorter distance: 1.33 m/s for 4 s.
+        let short = Fitness::for_runs_of(FitnessKind::SpeedTarget, 5.0);
+        assert!((short.target_distance() - 1.33 * 4.0).abs() < 1e-12);
     }
 
     #[test]

@@ -328,7 +328,7 @@ impl WalkingEvaluator {
         Ok(WalkingEvaluator {
             master,
             probe,
-            fitness: Fitness::new(roles.fitness),
+            fitness: Fitness::for_runs_of(roles.fitness, system.stop_time),
             controller: roles.controller,
             parameter_values: Vec::with_capacity(parameter_refs.len()),
             parameter_refs,
