@@ -12,12 +12,15 @@ step() { printf '\n=== %s ===\n' "$*"; }
 step "system packages"
 if ! ldconfig -p | grep -q 'libclang\(-[0-9.]*\)\?\.so'; then
     if [ "$(id -u)" = 0 ]; then
-        apt-get update -qq
-        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libclang-dev >/dev/null
+        as_root=()
+    elif command -v sudo >/dev/null && sudo -n true 2>/dev/null; then
+        as_root=(sudo -n)
     else
-        echo "libclang is missing (needed by the fmi crate's bindgen): install libclang-dev" >&2
+        echo "libclang is missing (needed by the fmi crate's bindgen) and this user cannot install it: apt-get install libclang-dev" >&2
         exit 1
     fi
+    "${as_root[@]}" apt-get update -qq
+    "${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libclang-dev >/dev/null
 fi
 echo "libclang: ok"
 
@@ -42,6 +45,18 @@ for fmu in target/fmu/body.fmu target/fmu/controller.fmu; do
     echo "$out" | tail -n 3
     if echo "$out" | grep -qE '^(ERROR|FATAL)'; then echo "$out"; echo "fmutool reported errors on $fmu" >&2; exit 1; fi
 done
+
+step "fmpy simulate (the README's command: the body's default experiment, the passive swing)"
+swing_csv=$(mktemp --suffix=.csv)
+.venv/bin/fmpy simulate target/fmu/body.fmu --output-file "$swing_csv"
+# It must reach the default experiment's stop time, 10 s, with finite values throughout.
+last_time=$(tail -n 1 "$swing_csv" | cut -d, -f1)
+rows=$(($(wc -l < "$swing_csv") - 1))
+if grep -qiE 'nan|inf' "$swing_csv" || [ "$last_time" != "10.0" ]; then
+    echo "fmpy simulate: $rows rows ending at t = $last_time, or non-finite values" >&2; exit 1
+fi
+rm -f "$swing_csv"
+echo "fmpy simulate: $rows rows up to t = $last_time s"
 
 step "Python cross-checks (pytest tests/python)"
 PATH="$root/.venv/bin:$PATH" .venv/bin/python -m pytest -q tests/python
