@@ -274,6 +274,30 @@ fn walk_scenario_compares_with_winter_from_any_directory() {
     assert!(!stderr.contains("panicked"), "{stderr}");
 }
 
+/// Through the real FMUs (each worker thread loads its own copies), 1, 2 and 4 threads give
+/// the same run bit for bit: history, best and checkpoint.
+#[test]
+fn optimize_through_fmus_is_thread_count_independent() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let run = |threads: &str| {
+        let path = dir.path().join(format!("threads-{threads}"));
+        let output = cli(&[
+            "optimize", "--quiet", "--particles", "8", "--iterations", "3", "--stop-time", "0.5", "--seed", "5",
+            "--threads", threads, "--run-dir", path.to_str().expect("utf8"),
+        ]);
+        assert!(output.status.success(), "{threads} threads: {}", String::from_utf8_lossy(&output.stderr));
+        path
+    };
+    let one = run("1");
+    let read = |path: &std::path::Path| std::fs::read_to_string(path).expect("read");
+    for threads in ["2", "4"] {
+        let other = run(threads);
+        for file in ["history.csv", "best.json", "checkpoint.json"] {
+            assert_eq!(read(&one.join(file)), read(&other.join(file)), "{file}: 1 against {threads} threads");
+        }
+    }
+}
+
 /// A few particles and iterations through the real FMUs, on two worker threads.
 #[test]
 fn optimize_smoke_through_fmus() {

@@ -19,7 +19,8 @@ fn optimize_writes_a_run_directory_and_is_thread_count_independent() {
     let dir = tempfile::tempdir().expect("tempdir");
     let one = dir.path().join("one");
     let two = dir.path().join("two");
-    for (path, threads) in [(&one, "1"), (&two, "2")] {
+    let four = dir.path().join("four");
+    for (path, threads) in [(&one, "1"), (&two, "2"), (&four, "4")] {
         let output = optimize(path, threads);
         assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
     }
@@ -27,7 +28,11 @@ fn optimize_writes_a_run_directory_and_is_thread_count_independent() {
         assert!(one.join(file).is_file(), "{file} missing");
     }
     let read = |p: &std::path::Path| std::fs::read_to_string(p).expect("read");
-    assert_eq!(read(&one.join("history.csv")), read(&two.join("history.csv")));
+    for other in [&two, &four] {
+        for file in ["history.csv", "best.json", "checkpoint.json"] {
+            assert_eq!(read(&one.join(file)), read(&other.join(file)), "{file}: 1 thread against {}", other.display());
+        }
+    }
     // best/params.json is keyed by the controller's parameter names.
     let params: serde_json::Value = serde_json::from_str(&read(&one.join("best/params.json"))).expect("json");
     let object = params.as_object().expect("object");
