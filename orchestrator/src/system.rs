@@ -600,6 +600,7 @@ mod tests {
                 var("x", 1, Causality::Output, VarType::Real),
                 var("a.torque", 2, Causality::Input, VarType::Real),
                 var("m", 3, Causality::Parameter, VarType::Real),
+                var("contact", 0, Causality::Output, VarType::Boolean),
             ],
         )
         .expect("body");
@@ -690,6 +691,15 @@ mod tests {
         let d = description("[fmu.body.parameters]\nx = 1.0");
         let err = resolve(&d, interfaces()).expect_err("output given a value");
         assert!(matches!(err, SystemError::Causality { .. }), "{err}");
+    }
+
+    #[test]
+    fn type_mismatch() {
+        let d = description("[[connection]]\nfrom = \"body.contact\"\nto = \"ctrl.a.angle\"");
+        let err = resolve(&d, interfaces()).expect_err("Boolean into Real");
+        assert!(matches!(err, SystemError::TypeMismatch { .. }), "{err}");
+        let text = err.to_string();
+        assert!(text.contains("body.contact") && text.contains("ctrl.a.angle"), "{text}");
     }
 
     #[test]
