@@ -69,6 +69,13 @@ fn energy_is_conserved_without_dissipation_free_pelvis() {
     let drift = energy_drift(body(p, &s), 1e-3, 2.0);
     eprintln!("free pelvis, RK4 0.25 ms, 2 s: relative energy drift {drift:.2e}");
     assert!(drift < 1e-6, "relative drift {drift:e} over 2 s");
+    // Over 10 s the fall's kinetic energy (350 kJ) would swamp the measure; without gravity
+    // the body floats, the swinging limbs push the pelvis about, and the energy that moves
+    // is the limbs' own (measured drift 3e-13).
+    p.gravity = 0.0;
+    let drift = energy_drift(body(p, &s), 1e-3, 10.0);
+    eprintln!("free pelvis, no gravity, RK4 0.25 ms, 10 s: relative energy drift {drift:.2e}");
+    assert!(drift < 1e-6, "relative drift {drift:e} over 10 s without gravity");
 }
 
 #[test]
@@ -99,18 +106,23 @@ fn energy_never_increases_with_dissipation() {
     for mut s in [scenario::swing(), scenario::impact(), scenario::slide()] {
         s.params.stops.enabled = true;
         let mut b = body(s.params, &s);
-        let mut previous = total_energy(&mut b);
-        let scale = previous.abs().max(1.0);
-        for i in 0..3000 {
+        let start = total_energy(&mut b);
+        let (mut previous, mut total_rise) = (start, 0.0);
+        let scale = start.abs().max(1.0);
+        for i in 0..10_000 {
             b.step(1e-3).unwrap();
             let e = total_energy(&mut b);
-            // Heun's local error at 1 ms bounds what a sample may gain.
+            // Rounding only: the energy is a sum of terms of ~1 kJ, so a few ulps (2.3e-13 J
+            // each) may appear as a rise. Measured: at most 1.4e-12 J in a step, 2e-10 J in all.
             assert!(
-                e <= previous + 1e-5 * scale,
+                e <= previous + 1e-12 * scale,
                 "energy rose from {previous} to {e} J at step {i}"
             );
+            total_rise += (e - previous).max(0.0);
             previous = e;
         }
+        assert!(total_rise < 1e-9 * scale, "the rises add up to {total_rise} J");
+        assert!(previous < start - 1.0, "10 s of damping must dissipate energy: {start} -> {previous} J");
     }
 }
 
