@@ -45,28 +45,44 @@ fn recorded_walk(step: f64, solver_step: f64, stop_time: f64) -> (Recorder, Stop
     }
     let system = load_and_resolve(&description).expect("resolve");
     let slaves = load_fmi_slaves(&system).expect("load FMUs");
-    let mut evaluator = WalkingEvaluator::new(&system, slaves, &[]).expect("evaluator");
+    let (names, values) = example_gait();
+    let mut evaluator = WalkingEvaluator::new(&system, slaves, &names).expect("evaluator");
     let mut recorder = Recorder::new(&system, &system.record);
-    let outcome = evaluator.run_with(&[], &mut recorder).expect("run");
+    let outcome = evaluator.run_with(&values, &mut recorder).expect("run");
     (recorder, outcome.stop)
 }
 
-/// As the communication step shrinks, the coupled walking trajectory converges to the
-/// 0.25 ms reference at the first order of the zero-order hold.
+/// The committed example gait (`gaits/eq10-seed1.json`, found by the default optimisation):
+/// its parameter names and values.
+fn example_gait() -> (Vec<String>, Vec<f64>) {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/gaits/eq10-seed1.json")).expect("gait");
+    let map: serde_json::Map<String, serde_json::Value> = serde_json::from_str(&text).expect("a JSON object");
+    map.into_iter().map(|(name, value)| (name, value.as_f64().expect("a number"))).unzip()
+}
+
+/// Reference communication step and body step (s) of the convergence test.
+const REFERENCE_STEP: f64 = 0.0625e-3;
+
+/// As the communication step shrinks, 4 s of the example gait's walk (start-up and three
+/// strides, with the body's step fixed at the reference's) converges to the 0.0625 ms
+/// reference at the first order of the zero-order hold. (From 4 ms down it cannot: tuned at
+/// 1 ms, the gait falls after 0.44 s at h = 4 ms.)
 #[test]
 fn coupled_walk_converges_as_the_step_shrinks() {
-    let stop_time = 2.0;
-    let solver_step = 0.25e-3;
-    let (reference, _) = recorded_walk(0.25e-3, solver_step, stop_time);
+    let stop_time = 4.0;
+    let solver_step = REFERENCE_STEP;
+    let (reference, reference_stop) = recorded_walk(REFERENCE_STEP, solver_step, stop_time);
+    assert_eq!(reference_stop, StopReason::Completed);
     let reference_time = reference.times();
     let columns: Vec<String> = orchestrator::scoring::JOINTS.iter().map(|j| format!("{j}.angle")).collect();
     let reference_series: Vec<Vec<f64>> = columns.iter().map(|c| reference.series(c).expect("column")).collect();
     let mut errors = Vec::new();
-    for step in [4e-3, 2e-3, 1e-3] {
-        let (run, _) = recorded_walk(step, solver_step, stop_time);
+    for step in [1e-3, 0.5e-3, 0.25e-3] {
+        let (run, stop) = recorded_walk(step, solver_step, stop_time);
+        assert_eq!(stop, StopReason::Completed, "the example gait must walk the 4 s at h = {step}");
         let time = run.times();
         let end = time.last().copied().unwrap_or(0.0).min(*reference_time.last().unwrap_or(&0.0));
-        assert!(end >= 1.0, "the run at h = {step} ended at {end} s: too early to study convergence");
+        assert!(end >= stop_time - 1e-9, "the run at h = {step} ended at {end} s");
         let mut max_error: f64 = 0.0;
         for (c, column) in columns.iter().enumerate() {
             let values = run.series(column).expect("column");
@@ -75,7 +91,7 @@ fn coupled_walk_converges_as_the_step_shrinks() {
                     break;
                 }
                 // Communication points of the coarse run are points of the reference run.
-                let k = (t / 0.25e-3).round() as usize;
+                let k = (t / REFERENCE_STEP).round() as usize;
                 assert!((reference_time[k] - t).abs() < 1e-9);
                 max_error = max_error.max((values[i] - reference_series[c][k]).abs());
             }
@@ -84,10 +100,10 @@ fn coupled_walk_converges_as_the_step_shrinks() {
     }
     let order_coarse = (errors[0] / errors[1]).log2();
     let order_fine = (errors[1] / errors[2]).log2();
-    eprintln!("max joint-angle error vs h = 0.25 ms: {errors:?}; observed orders {order_coarse:.2}, {order_fine:.2}");
+    eprintln!("max joint-angle error vs h = {REFERENCE_STEP} s: {errors:?}; observed orders {order_coarse:.2}, {order_fine:.2}");
     assert!(errors[0] > errors[1] && errors[1] > errors[2], "errors must shrink with h: {errors:?}");
-    assert!(errors[2] < 0.05, "h = 1 ms is within 0.05 rad of the reference: {errors:?}");
-    // zero-order hold: first order (measured 1.07 and 1.21)
+    assert!(errors[0] < 0.01, "h = 1 ms is within 0.01 rad of the reference: {errors:?}");
+    // zero-order hold: first order (measured 1.02 and 1.19)
     for order in [order_coarse, order_fine] {
         assert!((0.8..1.6).contains(&order), "observed orders {order_coarse:.2}, {order_fine:.2} (expected about 1)");
     }
