@@ -30,7 +30,9 @@ use crate::objective::ProblemSignature;
 use crate::swarm::{GlobalBest, IterationRecord, SwarmState};
 
 /// Version of the `config.json` / `checkpoint.json` formats written by this build.
-pub const FORMAT_VERSION: u32 = 1;
+/// 2: `history.csv` and the checkpoint's history gained `iteration_best_fitness`; a run of
+/// version 1 is refused on resume rather than continued with rows of another shape.
+pub const FORMAT_VERSION: u32 = 2;
 
 /// Leading columns of `history.csv`; then `<metric>_max,<metric>_mean` per metric.
 pub const HISTORY_FIXED_COLUMNS: [&str; 6] = [

@@ -95,8 +95,7 @@ pub struct IterationRecord {
     pub best_fitness: f64,
     /// Best fitness among this iteration's evaluations (the maximum when maximising; the
     /// goal's worst when none was finite): with `mean_fitness`, the report's Figure 7.
-    /// (Checkpoints written before it existed read as NaN.)
-    #[serde(with = "json_f64", default = "not_recorded")]
+    #[serde(with = "json_f64")]
     pub iteration_best_fitness: f64,
     /// Mean fitness of this iteration's evaluations, over the finite ones
     /// (NaN when none was finite).
@@ -545,11 +544,6 @@ fn clamp_velocity(params: &SeedParams, bounds: &[(f64, f64)], v: &mut [f64]) {
 
 fn norm(v: &[f64]) -> f64 {
     v.iter().map(|a| a * a).sum::<f64>().sqrt()
-}
-
-/// The value of a history field that an older checkpoint did not record.
-fn not_recorded() -> f64 {
-    f64::NAN
 }
 
 fn finite_mean(values: impl Iterator<Item = f64>) -> f64 {

@@ -291,7 +291,7 @@ fn damaged_or_mismatched_runs_give_clear_errors() {
     // Future format version.
     fs::write(
         &checkpoint_path,
-        good.replacen("\"format_version\":1", "\"format_version\":99", 1),
+        good.replacen("\"format_version\":2", "\"format_version\":99", 1),
     )
     .unwrap();
     assert!(matches!(
