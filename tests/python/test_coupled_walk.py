@@ -21,7 +21,7 @@ import pytest
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi2 import FMU2Slave
 
-from conftest import JOINTS, release_binary, run_checked
+from conftest import JOINTS, ROOT, release_binary, run_checked
 
 BODY_START = {  # standing on the ground, stops on (the walking scenario, SPEC 5.4)
     "trunk_fixed": False, "stops.enabled": True, "pelvis.y0": 0.9367725001961609,
@@ -39,12 +39,13 @@ def toml_value(value):
     return repr(float(value))
 
 
-def orchestrator_run(tmp_path, body_fmu, controller_fmu, step, stop_time):
+def orchestrator_run(tmp_path, body_fmu, controller_fmu, step, stop_time, controller_start=None):
     record = [f"body.{n}" for n in WATCH] + [f"controller.{n}" for n in TORQUES]
     lines = [f"step = {step!r}", f"stop_time = {stop_time!r}", f"record = {json.dumps(record)}", "",
              "[fmu.body]", f"path = {json.dumps(body_fmu)}", "[fmu.body.parameters]"]
     lines += [f"{json.dumps(k)} = {toml_value(v)}" for k, v in BODY_START.items()]
-    lines += ["", "[fmu.controller]", f"path = {json.dumps(controller_fmu)}", ""]
+    lines += ["", "[fmu.controller]", f"path = {json.dumps(controller_fmu)}", "[fmu.controller.parameters]"]
+    lines += [f"{json.dumps(k)} = {toml_value(v)}" for k, v in (controller_start or {}).items()]
     system = tmp_path / f"walk_{step}.toml"
     system.write_text("\n".join(lines) + "\n")
     out = tmp_path / f"walk_{step}.csv"
@@ -82,9 +83,9 @@ class Slave:
         self.fmu.freeInstance()
 
 
-def python_lockstep(tmp_path, body_fmu, controller_fmu, step, stop_time):
+def python_lockstep(tmp_path, body_fmu, controller_fmu, step, stop_time, controller_start=None):
     body = Slave(body_fmu, str(tmp_path / "py_body"), "body", BODY_START)
-    controller = Slave(controller_fmu, str(tmp_path / "py_controller"), "controller", {})
+    controller = Slave(controller_fmu, str(tmp_path / "py_controller"), "controller", controller_start or {})
     steps = round(stop_time / step)
     rows = []
     for k in range(steps + 1):
@@ -115,6 +116,27 @@ def test_python_lockstep_master_equals_orchestrator(tmp_path, body_fmu, controll
         assert error <= 1e-9 * scale, f"{name}: orchestrator and Python master differ by {error}"
     # the run must be a real coupled motion, not a trivial one
     assert np.max(np.abs(theirs[:, 1 + WATCH.index("hip_l.angle")] - 0.06)) > 0.01
+
+
+def test_example_gait_walks_ten_seconds_in_fmpy(tmp_path, body_fmu, controller_fmu):
+    """The shipped FMUs walk in another master: the committed example gait
+    (orchestrator/gaits/eq10-seed1.json, 72 controller start values) run by the FMPy lockstep
+    master above walks the whole 10 s, about 14.9 m, as our orchestrator does, step for step."""
+    gait = json.loads((ROOT / "orchestrator" / "gaits" / "eq10-seed1.json").read_text())
+    assert len(gait) == 72
+    stop_time, step = 10.0, 1e-3
+    theirs = python_lockstep(tmp_path, body_fmu, controller_fmu, step, stop_time, gait)
+    ours = orchestrator_run(tmp_path, body_fmu, controller_fmu, step, stop_time, gait)
+    assert len(ours) == len(theirs) == 10001
+    column = {name: 1 + i for i, name in enumerate(WATCH + TORQUES)}
+    distance = theirs[-1, column["pelvis.x"]] - theirs[0, column["pelvis.x"]]
+    assert 14.0 < distance < 16.0, f"walked {distance} m in 10 s"
+    com_y = theirs[:, column["com.y"]]
+    assert np.all((com_y > 0.4) & (com_y < 1.5)), "the centre of mass left the stop rule's band: a fall"
+    for name in ("pelvis.x", "hip_l.angle", "knee_r.angle", "hip_l.torque"):
+        scale = max(1.0, float(np.max(np.abs(theirs[:, column[name]]))))
+        error = float(np.max(np.abs(ours[name] - theirs[:, column[name]])))
+        assert error <= 1e-9 * scale, f"{name}: orchestrator and FMPy master differ by {error}"
 
 
 def container_description(tmp_path, step):
