@@ -35,8 +35,24 @@ pub struct ScenarioArgs {
     pub stop_time: Option<f64>,
 }
 
+/// After a walk with the controller's default parameters (curves fitted to Winter's healthy
+/// gait, not tuned to this body) that did not last: how to see one that does.
+pub fn hint_when_defaults_fall(outcome: &crate::walking::WalkingOutcome) {
+    if outcome.stop == crate::scoring::StopReason::Completed {
+        return;
+    }
+    let gait = locate::example_gait().map_or_else(
+        || "a run directory's best/params.json".to_owned(),
+        |path| path.display().to_string(),
+    );
+    eprintln!(
+        "note: the controller's default parameters (curves fitted to Winter's healthy gait, not tuned to this body) do not keep it walking; for a tuned gait add --params {gait} (or run `orchestrator optimize`)"
+    );
+}
+
 pub fn run_scenario(args: ScenarioArgs) -> Result<(), Error> {
     let walk = args.scenario == ScenarioKind::Walk;
+    let default_parameters = args.params.is_none();
     let options = ScenarioOptions {
         fmu_dir: args.fmu_dir.unwrap_or_else(locate::default_fmu_dir),
         normative: crate::plots::NormativeCycle::from_dir_or_builtin(args.data_dir.as_deref())?,
@@ -61,6 +77,9 @@ pub fn run_scenario(args: ScenarioArgs) -> Result<(), Error> {
             m.mean_speed(),
             outcome.fitness
         );
+        if default_parameters {
+            hint_when_defaults_fall(outcome);
+        }
     }
     // Heel strikes and the correlation of a steady stride with Winter's (see `gait`).
     if walk {

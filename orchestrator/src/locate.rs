@@ -22,6 +22,13 @@ pub fn workspace_root() -> Option<PathBuf> {
     })
 }
 
+/// The example gait of this checkout (`orchestrator/gaits/eq10-seed1.json`, the best of the
+/// default optimisation), if it is there.
+pub fn example_gait() -> Option<PathBuf> {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("gaits").join("eq10-seed1.json");
+    path.is_file().then_some(path)
+}
+
 /// Where `cargo xtask fmu` puts `body.fmu` and `controller.fmu`: `$ORCHESTRATOR_FMU_DIR` if
 /// set, else `<workspace root>/target/fmu`, else `target/fmu` under the working directory.
 pub fn default_fmu_dir() -> PathBuf {

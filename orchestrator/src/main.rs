@@ -138,6 +138,9 @@ fn run_simulate(args: SimulateArgs) -> Result<(), Error> {
             source: e,
         })?;
     print_summary(&simulation, &args.output);
+    if let (None, None, Some(outcome)) = (&args.system, &args.params, &simulation.walking) {
+        cli::hint_when_defaults_fall(outcome);
+    }
     match simulation.failure() {
         Some(error) => Err(error),
         None => Ok(()),

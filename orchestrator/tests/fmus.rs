@@ -314,6 +314,22 @@ fn optimize_through_fmus_is_thread_count_independent() {
     }
 }
 
+/// The controller's defaults fall after 2.16 s; the CLI then says how to see a tuned gait,
+/// and says nothing when one is given.
+#[test]
+fn default_walk_that_falls_points_to_the_example_gait() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let csv = dir.path().join("walk.csv");
+    let csv = csv.to_str().expect("utf8");
+    let fallen = cli(&["simulate", "--stop-time", "3", "-o", csv]);
+    let stderr = String::from_utf8_lossy(&fallen.stderr);
+    assert!(stderr.contains("note:") && stderr.contains("eq10-seed1.json"), "{stderr}");
+    let gait = concat!(env!("CARGO_MANIFEST_DIR"), "/gaits/eq10-seed1.json");
+    let walking = cli(&["simulate", "--stop-time", "3", "--params", gait, "-o", csv]);
+    assert!(walking.status.success());
+    assert!(!String::from_utf8_lossy(&walking.stderr).contains("note:"));
+}
+
 /// A few particles and iterations through the real FMUs, on two worker threads.
 #[test]
 fn optimize_smoke_through_fmus() {
