@@ -48,6 +48,7 @@ done
 
 step "fmpy simulate (the README's command: the body's default experiment, the passive swing)"
 swing_csv=$(mktemp --suffix=.csv)
+trap 'rm -f "$swing_csv"' EXIT
 .venv/bin/fmpy simulate target/fmu/body.fmu --output-file "$swing_csv"
 # It must reach the default experiment's stop time, 10 s, with finite values throughout.
 last_time=$(tail -n 1 "$swing_csv" | cut -d, -f1)

@@ -38,7 +38,9 @@ pub struct ScenarioArgs {
 /// After a walk with the controller's default parameters (curves fitted to Winter's healthy
 /// gait, not tuned to this body) that did not last: how to see one that does.
 pub fn hint_when_defaults_fall(outcome: &crate::walking::WalkingOutcome) {
-    if outcome.stop == crate::scoring::StopReason::Completed {
+    use crate::scoring::StopReason;
+    // A fall only: not a completed run, nor an FMU failure, which the gait would not cure.
+    if !matches!(outcome.stop, StopReason::JointOutOfRange { .. } | StopReason::ComHeight { .. }) {
         return;
     }
     let gait = locate::example_gait().map_or_else(
@@ -52,10 +54,12 @@ pub fn hint_when_defaults_fall(outcome: &crate::walking::WalkingOutcome) {
 
 pub fn run_scenario(args: ScenarioArgs) -> Result<(), Error> {
     let walk = args.scenario == ScenarioKind::Walk;
-    let default_parameters = args.params.is_none();
+    // The gait the hint names was tuned at the default step.
+    let default_parameters = args.params.is_none() && args.step.is_none();
     let options = ScenarioOptions {
         fmu_dir: args.fmu_dir.unwrap_or_else(locate::default_fmu_dir),
-        normative: crate::plots::NormativeCycle::from_dir_or_builtin(args.data_dir.as_deref())?,
+        // Winter's cycle serves the walk only: a --data-dir is not read for the other scenarios.
+        normative: crate::plots::NormativeCycle::from_dir_or_builtin(args.data_dir.as_deref().filter(|_| walk))?,
         out_dir: args.out_dir,
         params: args.params,
         step: args.step,
@@ -172,16 +176,17 @@ impl RunEnd {
     }
 }
 
-/// Ctrl-C handler: the first press asks the run to stop after the iteration in progress
-/// (which is then checkpointed, and the best so far written out); a second press exits at
-/// once, losing at most that iteration (the last checkpoint is complete: it is replaced
-/// atomically).
+/// Ctrl-C handler: the first press stops the run once the evaluations under way return; the
+/// unfinished iteration is dropped (a resume evaluates it again), the run checkpointed and the
+/// best so far written out. A second press exits at once: the last checkpoint is complete (it
+/// is replaced atomically), files under `best/` may be left half-written until the resumed
+/// run rewrites them.
 fn on_interrupt() {
     if STOP.swap(true, std::sync::atomic::Ordering::SeqCst) {
         eprintln!("\ninterrupted again: exiting now; --resume continues from the last checkpoint");
         std::process::exit(130);
     }
-    eprintln!("\ninterrupted: finishing this iteration and checkpointing (Ctrl-C again to exit at once)");
+    eprintln!("\ninterrupted: stopping after the evaluations under way, then checkpointing (Ctrl-C again to exit at once)");
 }
 
 fn pso_error(e: pso::PsoError) -> Error {

@@ -138,7 +138,7 @@ fn run_simulate(args: SimulateArgs) -> Result<(), Error> {
             source: e,
         })?;
     print_summary(&simulation, &args.output);
-    if let (None, None, Some(outcome)) = (&args.system, &args.params, &simulation.walking) {
+    if let (None, None, None, Some(outcome)) = (&args.system, &args.params, &args.step, &simulation.walking) {
         cli::hint_when_defaults_fall(outcome);
     }
     match simulation.failure() {

@@ -319,6 +319,13 @@ impl WalkingEvaluator {
             let start = crate::system::start_value(&controller.name, &controller.interface, name, &toml::Value::Float(0.0))?;
             parameter_refs.push(start.value_reference);
         }
+        let fitness = Fitness::for_runs_of(roles.fitness, system.stop_time);
+        if roles.fitness == crate::scoring::FitnessKind::SpeedTarget && fitness.target_distance() <= 0.0 {
+            return Err(SystemError::Invalid(format!(
+                "the speed-target fitness needs a stop time longer than its {} s start-up (got {} s)",
+                fitness.startup_time, system.stop_time
+            )));
+        }
         let mut master = Master::new(system, slaves)?;
         // What the stop rules and the score need beyond the connections (com.y, pelvis.x) is
         // read within the exchange's calls: one fmi2GetReal per slave and step.
@@ -328,7 +335,7 @@ impl WalkingEvaluator {
         Ok(WalkingEvaluator {
             master,
             probe,
-            fitness: Fitness::for_runs_of(roles.fitness, system.stop_time),
+            fitness,
             controller: roles.controller,
             parameter_values: Vec::with_capacity(parameter_refs.len()),
             parameter_refs,

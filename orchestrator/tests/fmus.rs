@@ -259,8 +259,10 @@ fn walk_scenario_writes_all_plots() {
     }
 }
 
-/// Winter's cycle is built in: run from a directory outside any checkout (where no
-/// `../shared/data` is found), the walk of the example gait is still compared with it.
+/// Winter's cycle is built in: the walk of the example gait, run from a temporary directory,
+/// is compared with it (the old lookup of `../shared/data` also searched from the crate's
+/// source directory, so this half passed before too; the unit tests cover the built-in cycle);
+/// and a `--data-dir` without the file is an error.
 #[test]
 fn walk_scenario_compares_with_winter_from_any_directory() {
     let dir = tempfile::tempdir().expect("tempdir");
@@ -328,6 +330,17 @@ fn default_walk_that_falls_points_to_the_example_gait() {
     let walking = cli(&["simulate", "--stop-time", "3", "--params", gait, "-o", csv]);
     assert!(walking.status.success());
     assert!(!String::from_utf8_lossy(&walking.stderr).contains("note:"));
+}
+
+/// The speed-target fitness aims at 1.33 m/s after a 1 s start-up: a run no longer than the
+/// start-up has no target and is refused, not silently scored by Eq. 10.
+#[test]
+fn speed_target_needs_a_run_longer_than_the_start_up() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let csv = dir.path().join("short.csv");
+    let output = cli(&["simulate", "--fitness", "speed-target", "--stop-time", "0.5", "-o", csv.to_str().expect("utf8")]);
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(!output.status.success() && stderr.contains("speed-target") && stderr.contains("start-up"), "{stderr}");
 }
 
 /// A few particles and iterations through the real FMUs, on two worker threads.

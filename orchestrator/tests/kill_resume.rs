@@ -10,12 +10,16 @@ use std::time::{Duration, Instant};
 
 const EXE: &str = env!("CARGO_BIN_EXE_orchestrator");
 const ITERATIONS: u64 = 16;
+/// The SIGINT test's run: long enough (several seconds here) that the signal, sent from
+/// another process after the first checkpoint, lands well before the last iteration even on a
+/// loaded machine.
+const SIGINT_ITERATIONS: u64 = 150;
 
-fn optimize(run_dir: &Path) -> Command {
+fn optimize(run_dir: &Path, iterations: u64) -> Command {
     let mut command = Command::new(EXE);
     command
         .args(["optimize", "--in-process", "--quiet", "--particles", "4", "--stop-time", "1.5", "--seed", "11"])
-        .args(["--threads", "2", "--iterations", &ITERATIONS.to_string(), "--run-dir"])
+        .args(["--threads", "2", "--iterations", &iterations.to_string(), "--run-dir"])
         .arg(run_dir);
     command
 }
@@ -33,8 +37,8 @@ fn checkpoint_iteration(dir: &Path) -> Option<u64> {
 }
 
 /// Starts a run and returns it once its first iteration is checkpointed.
-fn start_and_wait_for_first_checkpoint(dir: &Path) -> Child {
-    let mut child = optimize(dir).stdout(Stdio::null()).stderr(Stdio::null()).spawn().expect("start orchestrator");
+fn start_and_wait_for_first_checkpoint(dir: &Path, iterations: u64) -> Child {
+    let mut child = optimize(dir, iterations).stdout(Stdio::null()).stderr(Stdio::null()).spawn().expect("start orchestrator");
     let deadline = Instant::now() + Duration::from_secs(120);
     loop {
         assert!(child.try_wait().expect("poll").is_none(), "the run finished before it could be killed");
@@ -51,9 +55,9 @@ fn sigkill_mid_run_then_resume_equals_an_uninterrupted_run() {
     let tmp = tempfile::tempdir().expect("tempdir");
     let whole = tmp.path().join("whole");
     let killed = tmp.path().join("killed");
-    check(optimize(&whole).output().expect("run"));
+    check(optimize(&whole, ITERATIONS).output().expect("run"));
 
-    let mut child = start_and_wait_for_first_checkpoint(&killed);
+    let mut child = start_and_wait_for_first_checkpoint(&killed, ITERATIONS);
     child.kill().expect("SIGKILL"); // no chance to clean up
     child.wait().expect("reap");
     let at = checkpoint_iteration(&killed).expect("a checkpoint");
@@ -76,22 +80,23 @@ fn sigkill_mid_run_then_resume_equals_an_uninterrupted_run() {
     assert!(best["summary"]["time_s"].as_f64().is_some_and(|t| t > 0.0), "best.json has the gait summary: {best}");
 }
 
-/// Ctrl-C (SIGINT) in mid-run: the run finishes its iteration, checkpoints, writes the best so
-/// far and exits with status 130; resumed, it ends exactly like an uninterrupted run.
+/// Ctrl-C (SIGINT) in mid-run: the run stops once the evaluations under way return (the
+/// unfinished iteration is redone on resume), checkpoints, writes the best so far and exits
+/// with status 130; resumed, it ends exactly like an uninterrupted run.
 #[test]
 fn sigint_checkpoints_exits_130_then_resume_equals_an_uninterrupted_run() {
     let tmp = tempfile::tempdir().expect("tempdir");
     let whole = tmp.path().join("whole");
     let interrupted = tmp.path().join("interrupted");
-    check(optimize(&whole).output().expect("run"));
+    check(optimize(&whole, SIGINT_ITERATIONS).output().expect("run"));
 
-    let child = start_and_wait_for_first_checkpoint(&interrupted);
+    let child = start_and_wait_for_first_checkpoint(&interrupted, SIGINT_ITERATIONS);
     let sent = Command::new("kill").args(["-INT", &child.id().to_string()]).status().expect("kill -INT");
     assert!(sent.success());
     let output = child.wait_with_output().expect("wait");
     assert_eq!(output.status.code(), Some(130), "{}", String::from_utf8_lossy(&output.stderr));
     let at = checkpoint_iteration(&interrupted).expect("a checkpoint");
-    assert!(at < ITERATIONS, "interrupted after the last iteration ({at})");
+    assert!(at < SIGINT_ITERATIONS, "interrupted after the last iteration ({at})");
     // The best so far is written out for the user, and replaced by the resumed run's.
     assert!(interrupted.join("best/params.json").is_file(), "no best so far after Ctrl-C");
 

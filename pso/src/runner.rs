@@ -345,12 +345,14 @@ impl<'a, O: Objective> Pso<'a, O> {
         let iterations = self.swarm.config().iterations;
         let mut since_checkpoint = 0usize;
         loop {
+            // Finished first: a stop asked for after the last iteration's checkpoint does not
+            // turn a complete run into an interrupted one.
+            if self.swarm.is_finished() {
+                return Ok(RunStatus::Completed);
+            }
             if self.stop_requested() {
                 self.write_checkpoint()?;
                 return Ok(RunStatus::Interrupted);
-            }
-            if self.swarm.is_finished() {
-                return Ok(RunStatus::Completed);
             }
 
             let t = Instant::now();

@@ -132,7 +132,8 @@ fn package_fmus(root: &Path) -> Result<Vec<PathBuf>, String> {
 /// `XTASK_KEEP_DEBUG=1` keeps them; without a `strip` program the library ships as built.
 fn shipped_library(library_path: &Path, scratch_dir: &Path) -> Result<Vec<u8>, String> {
     let read = |path: &Path| fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()));
-    if std::env::var_os("XTASK_KEEP_DEBUG").is_some() {
+    if std::env::var_os("XTASK_KEEP_DEBUG").is_some_and(|v| v == "1") || !library_path.is_file() {
+        // Kept as built; a missing library gets its "cannot read" error here.
         return read(library_path);
     }
     let file_name = library_path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
