@@ -50,6 +50,21 @@ fn start_and_wait_for_first_checkpoint(dir: &Path, iterations: u64) -> Child {
     }
 }
 
+/// Resumes the stopped run in `stopped` (on one thread) and asserts that it ends with the
+/// same files as the uninterrupted run in `whole`, byte for byte; `how` names the stop.
+fn resume_and_compare(stopped: &Path, whole: &Path, how: &str) {
+    let resumed = Command::new(EXE)
+        .args(["optimize", "--quiet", "--threads", "1", "--resume"])
+        .arg(stopped)
+        .output()
+        .expect("resume");
+    check(resumed);
+    for file in ["history.csv", "best.json", "best/params.json", "best/summary.json"] {
+        let read = |dir: &Path| fs::read(dir.join(file)).unwrap_or_else(|e| panic!("{file}: {e}"));
+        assert!(read(whole) == read(stopped), "{file} differs after resume ({how})");
+    }
+}
+
 #[test]
 fn sigkill_mid_run_then_resume_equals_an_uninterrupted_run() {
     let tmp = tempfile::tempdir().expect("tempdir");
@@ -64,17 +79,7 @@ fn sigkill_mid_run_then_resume_equals_an_uninterrupted_run() {
     assert!(at < ITERATIONS, "killed after the last iteration ({at})");
     assert!(!killed.join("best").exists(), "the killed run must not have finished");
 
-    let resumed = Command::new(EXE)
-        .args(["optimize", "--quiet", "--threads", "1", "--resume"])
-        .arg(&killed)
-        .output()
-        .expect("resume");
-    check(resumed);
-
-    for file in ["history.csv", "best.json", "best/params.json", "best/summary.json"] {
-        let read = |dir: &Path| fs::read(dir.join(file)).unwrap_or_else(|e| panic!("{file}: {e}"));
-        assert!(read(&whole) == read(&killed), "{file} differs after kill and resume (killed at iteration {at})");
-    }
+    resume_and_compare(&killed, &whole, &format!("killed at iteration {at}"));
     let best: serde_json::Value =
         serde_json::from_slice(&fs::read(whole.join("best.json")).expect("best.json")).expect("json");
     assert!(best["summary"]["time_s"].as_f64().is_some_and(|t| t > 0.0), "best.json has the gait summary: {best}");
@@ -100,14 +105,5 @@ fn sigint_checkpoints_exits_130_then_resume_equals_an_uninterrupted_run() {
     // The best so far is written out for the user, and replaced by the resumed run's.
     assert!(interrupted.join("best/params.json").is_file(), "no best so far after Ctrl-C");
 
-    let resumed = Command::new(EXE)
-        .args(["optimize", "--quiet", "--threads", "1", "--resume"])
-        .arg(&interrupted)
-        .output()
-        .expect("resume");
-    check(resumed);
-    for file in ["history.csv", "best.json", "best/params.json", "best/summary.json"] {
-        let read = |dir: &Path| fs::read(dir.join(file)).unwrap_or_else(|e| panic!("{file}: {e}"));
-        assert!(read(&whole) == read(&interrupted), "{file} differs after Ctrl-C and resume (stopped at iteration {at})");
-    }
+    resume_and_compare(&interrupted, &whole, &format!("Ctrl-C at iteration {at}"));
 }

@@ -28,10 +28,19 @@ class Instance:
                              modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
         self.fmu.instantiate()
 
-    def initialize(self):
+    def initialize(self, start_values=None):
         self.fmu.setupExperiment(startTime=0.0)
         self.fmu.enterInitializationMode()
+        for name, value in (start_values or {}).items():
+            self.fmu.setReal([self.vr[name]], [value])
         self.fmu.exitInitializationMode()
+
+    def steps_then_frees(self, output_name):
+        """One more step works and gives a finite output; then the instance is ended."""
+        self.fmu.doStep(0.0, 1e-3)
+        assert math.isfinite(self.get(output_name))
+        self.fmu.terminate()
+        self.fmu.freeInstance()
 
     def get(self, name):
         return self.fmu.getReal([self.vr[name]])[0]
@@ -72,10 +81,7 @@ def test_calls_in_the_wrong_state_are_refused(case):
     refused(inst.fmu.doStep, 1e-3, 1e-3)          # after terminate
     inst.fmu.reset()                              # back to Instantiated, usable again
     inst.initialize()
-    inst.fmu.doStep(0.0, 1e-3)
-    assert math.isfinite(inst.get(output_name))
-    inst.fmu.terminate()
-    inst.fmu.freeInstance()
+    inst.steps_then_frees(output_name)
 
 
 def test_bad_references_values_pointers_and_steps_are_refused(case):
@@ -99,10 +105,7 @@ def test_bad_references_values_pointers_and_steps_are_refused(case):
     for step in (0.0, -1e-3, math.nan, math.inf):
         refused_then_reset(inst, fmu.doStep, 0.0, step)
     refused_then_reset(inst, fmu.doStep, 0.5, 1e-3)   # a communication point that is not the FMU's time
-    fmu.doStep(0.0, 1e-3)
-    assert math.isfinite(inst.get(output_name))
-    fmu.terminate()
-    fmu.freeInstance()
+    inst.steps_then_frees(output_name)
 
 
 def test_double_free_is_harmless(case):
@@ -113,20 +116,14 @@ def test_double_free_is_harmless(case):
     first.fmu.fmi2FreeInstance(component)
     first.fmu.fmi2FreeInstance(component)   # the freed pointer again: ignored, no crash
     other.initialize()                        # the other instance is untouched
-    other.fmu.doStep(0.0, 1e-3)
-    assert math.isfinite(other.get(output_name))
-    other.fmu.terminate()
-    other.fmu.freeInstance()
+    other.steps_then_frees(output_name)
 
 
 def test_hundred_instances_and_two_threads(case):
     fmu_path, unzipdir, input_name, output_name = case
     instances = [Instance(fmu_path, unzipdir, f"i{k}") for k in range(100)]
     for k, inst in enumerate(instances):
-        inst.fmu.setupExperiment(startTime=0.0)
-        inst.fmu.enterInitializationMode()
-        inst.fmu.setReal([inst.vr[input_name]], [0.01 * k])
-        inst.fmu.exitInitializationMode()
+        inst.initialize({input_name: 0.01 * k})
     for inst in instances:
         inst.fmu.doStep(0.0, 1e-3)
     # Each instance keeps its own input: no state shared between them.
@@ -150,10 +147,7 @@ def test_hundred_instances_and_two_threads(case):
         thread.join()
     for k, inst in enumerate(pair):
         twin = Instance(fmu_path, unzipdir, f"twin{k}")
-        twin.fmu.setupExperiment(startTime=0.0)
-        twin.fmu.enterInitializationMode()
-        twin.fmu.setReal([twin.vr[input_name]], [inst.get(input_name)])
-        twin.fmu.exitInitializationMode()
+        twin.initialize({input_name: inst.get(input_name)})
         twin.fmu.doStep(0.0, 1e-3)
         alone = [None]
         run(twin, alone, 0)
