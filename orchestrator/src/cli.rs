@@ -117,9 +117,8 @@ pub struct OptimizeArgs {
     /// Iterations.
     #[arg(long, default_value_t = 300)]
     pub iterations: usize,
-    /// Update rule: the report's Eq. 8-9 (`seed`) or SPSO-2011.
-    #[arg(long = "pso", value_enum, default_value = "spso2011")]
-    pub variant: PsoVariant,
+    #[command(flatten)]
+    pub swarm: SwarmArgs,
     /// Run directory (must not hold a run yet); default `runs/run-<unix seconds>`, a new one
     /// each time so a second run never collides with the first.
     #[arg(long)]
@@ -155,6 +154,32 @@ pub struct OptimizeArgs {
 pub enum PsoVariant {
     Seed,
     Spso2011,
+}
+
+/// The swarm's update rule, shared by `optimize` and `bench-optimize`.
+#[derive(Debug, Args)]
+pub struct SwarmArgs {
+    /// Update rule: the report's Eq. 8-9 (`seed`) or SPSO-2011.
+    #[arg(long = "pso", value_enum, default_value = "spso2011")]
+    pub variant: PsoVariant,
+    /// SPSO-2011 only: draw its hypersphere scaled to each parameter's range instead of in
+    /// the parameters' own units, where the stiffness knots (0-400) set its size and the angle
+    /// and phase knots end up on their bounds (see the README's comparison).
+    #[arg(long)]
+    pub normalise: bool,
+}
+
+impl SwarmArgs {
+    /// The [`pso::Variant`] these options select.
+    pub fn variant(&self) -> pso::Variant {
+        match self.variant {
+            PsoVariant::Seed => pso::Variant::Seed(pso::SeedParams::default()),
+            PsoVariant::Spso2011 => pso::Variant::Spso2011(pso::Spso2011Params {
+                normalise: self.normalise,
+                ..pso::Spso2011Params::default()
+            }),
+        }
+    }
 }
 
 static STOP: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
@@ -233,11 +258,7 @@ pub fn run_optimize(args: OptimizeArgs) -> Result<RunEnd, Error> {
     let pso_run = if resumed {
         pso::Pso::resume(&objective, dir).map_err(pso_error)?
     } else {
-        let variant = match args.variant {
-            PsoVariant::Seed => pso::Variant::Seed(pso::SeedParams::default()),
-            PsoVariant::Spso2011 => pso::Variant::Spso2011(pso::Spso2011Params::default()),
-        };
-        let config = pso::PsoConfig::new(args.particles, args.iterations, args.seed).with_variant(variant);
+        let config = pso::PsoConfig::new(args.particles, args.iterations, args.seed).with_variant(args.swarm.variant());
         let info = serde_json::to_value(&objective.settings).map_err(|e| Error::Optimize(e.to_string()))?;
         pso::Pso::new(&objective, config).map_err(pso_error)?.run_dir(dir, info)
     };
@@ -366,9 +387,8 @@ pub struct BenchArgs {
     /// Random seed.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Update rule.
-    #[arg(long = "pso", value_enum, default_value = "spso2011")]
-    pub variant: PsoVariant,
+    #[command(flatten)]
+    pub swarm: SwarmArgs,
     #[command(flatten)]
     pub check: CheckArgs,
     /// Evaluate through the FMUs (the product) instead of in process (the default here).
@@ -583,11 +603,7 @@ fn timed_run(
     threads: usize,
     dir: &std::path::Path,
 ) -> Result<(BenchRun, pso::RunOutcome), Error> {
-    let variant = match args.variant {
-        PsoVariant::Seed => pso::Variant::Seed(pso::SeedParams::default()),
-        PsoVariant::Spso2011 => pso::Variant::Spso2011(pso::Spso2011Params::default()),
-    };
-    let config = pso::PsoConfig::new(args.particles, iterations, args.seed).with_variant(variant);
+    let config = pso::PsoConfig::new(args.particles, iterations, args.seed).with_variant(args.swarm.variant());
     let info = serde_json::to_value(&objective.settings).map_err(|e| Error::Optimize(e.to_string()))?;
     let run_dir = pso::RunDir::create(dir).map_err(pso_error)?;
     let load_before = load_average();

@@ -4,11 +4,18 @@
 use std::process::Command;
 
 fn optimize(run_dir: &std::path::Path, threads: &str) -> std::process::Output {
+    optimize_with(run_dir, threads, &[])
+}
+
+/// [`optimize`] with `extra` options.
+fn optimize_with(run_dir: &std::path::Path, threads: &str, extra: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_orchestrator"))
         .args([
             "optimize", "--in-process", "--quiet", "--particles", "4", "--iterations", "2", "--stop-time", "0.3",
-            "--seed", "7", "--threads", threads, "--run-dir",
+            "--seed", "7", "--threads", threads,
         ])
+        .args(extra)
+        .arg("--run-dir")
         .arg(run_dir)
         .output()
         .expect("run orchestrator")
@@ -49,4 +56,25 @@ fn optimize_refuses_an_existing_run_directory() {
     assert_eq!(again.status.code(), Some(1));
     let stderr = String::from_utf8_lossy(&again.stderr);
     assert!(stderr.contains("error:") && !stderr.contains("panicked"), "{stderr}");
+}
+
+#[test]
+fn normalise_is_recorded_in_the_run_and_changes_the_moves() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let (plain, scaled) = (dir.path().join("plain"), dir.path().join("scaled"));
+    assert!(optimize(&plain, "1").status.success());
+    let output = optimize_with(&scaled, "1", &["--normalise"]);
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let config = |dir: &std::path::Path| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(dir.join("config.json")).expect("config.json")).expect("json")
+    };
+    // The option is part of the result-determining configuration, so a resume keeps it.
+    let variant = |dir: &std::path::Path| config(dir)["pso"]["variant"].clone();
+    assert_eq!(variant(&plain)["normalise"], serde_json::Value::Bool(false), "{}", config(&plain));
+    assert_eq!(variant(&scaled)["normalise"], serde_json::Value::Bool(true), "{}", config(&scaled));
+    // The same seed draws the same first swarm; the second iteration's moves differ.
+    let history = |dir: &std::path::Path| std::fs::read_to_string(dir.join("history.csv")).expect("history");
+    let (a, b) = (history(&plain), history(&scaled));
+    assert_eq!(a.lines().nth(1), b.lines().nth(1), "iteration 1 is the initial swarm");
+    assert_ne!(a.lines().nth(2), b.lines().nth(2), "iteration 2 must move differently");
 }

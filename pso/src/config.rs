@@ -131,6 +131,7 @@ pub enum Variant {
     /// ```text
     /// G = x + c·(p + l − 2x)/3      (G = x + c·(p − x)/2 when l is the particle itself)
     /// x″ uniform in direction around G, |x″ − G| uniform in [0, |G − x|]
+    ///     (optionally in coordinates scaled to the unit box: `Spso2011Params::normalise`)
     /// x' = w·v + x″,   v' = x' − x
     /// per dimension outside the box: x'_d ← bound, v'_d ← −0.5·v'_d
     /// ```
@@ -219,6 +220,21 @@ pub struct Spso2011Params {
     pub c: f64,
     /// Number of particles each particle informs (K), 3.
     pub informants: usize,
+    /// Draw the hypersphere around G in coordinates scaled to the unit box,
+    /// `(x_d − lower_d) / (upper_d − lower_d)`, rather than in the problem's own units.
+    ///
+    /// The hypersphere is isotropic, so it treats a unit of every coordinate
+    /// alike. Where the ranges differ, as the controller's do (stiffness knots
+    /// over 0-400 N·m/rad, angle knots over about 1 rad, phases over 2π), its
+    /// radius is set by the wide dimensions, and each narrow one is thrown
+    /// across its whole range at every move and clipped to a bound: the narrow
+    /// coordinates end up on their bounds. Scaled, every dimension moves in
+    /// proportion to its range. The rest of the update (G, inertia, bound
+    /// handling) is per dimension and therefore the same in either coordinates.
+    /// Default `false`, the standard as written (and the form of every run made
+    /// before this option existed, whose files have no such field).
+    #[serde(default)]
+    pub normalise: bool,
 }
 
 impl Default for Spso2011Params {
@@ -227,6 +243,7 @@ impl Default for Spso2011Params {
             w: 1.0 / (2.0 * std::f64::consts::LN_2),
             c: 0.5 + std::f64::consts::LN_2,
             informants: 3,
+            normalise: false,
         }
     }
 }
@@ -258,6 +275,17 @@ mod tests {
         }));
         assert!(bad_w.validate().is_err());
         assert!(PsoConfig::report(3).validate().is_ok());
+    }
+
+    #[test]
+    fn a_run_from_before_the_normalise_option_resumes_as_it_ran() {
+        // config.json of a run written before `normalise` existed: raw coordinates.
+        let json = r#"{"particles":60,"iterations":300,"seed":1,"variant":{"kind":"spso2011","w":0.7213475204444817,"c":1.1931471805599454,"informants":3}}"#;
+        let config: PsoConfig = serde_json::from_str(json).unwrap();
+        assert_eq!(config.variant, Variant::default());
+        let scaled = Variant::Spso2011(Spso2011Params { normalise: true, ..Spso2011Params::default() });
+        let back: PsoConfig = serde_json::from_str(&serde_json::to_string(&config.with_variant(scaled.clone())).unwrap()).unwrap();
+        assert_eq!(back.variant, scaled);
     }
 
     #[test]

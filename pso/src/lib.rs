@@ -4,7 +4,8 @@
 //! * [`Variant::Seed`] — the report's Eq. 8-9 exactly as written (no inertia
 //!   weight, global best), with a documented optional velocity clamp and bound
 //!   handling; unclamped it diverges.
-//! * [`Variant::Spso2011`] — Clerc's Standard PSO 2011 (default).
+//! * [`Variant::Spso2011`] — Clerc's Standard PSO 2011 (default), optionally with its
+//!   hypersphere drawn in coordinates scaled to the box ([`Spso2011Params::normalise`]).
 //!
 //! Guarantees:
 //! * **Deterministic across thread counts.** Iterations are synchronous; each

@@ -479,10 +479,15 @@ impl Swarm {
                     g[d] = x[d] + c * (p[d] + lb[d] - 2.0 * x[d]) / 3.0;
                 }
             }
-            let radius = x
-                .iter()
-                .zip(g.iter())
-                .map(|(a, b)| (b - a) * (b - a))
+            // The hypersphere's metric: each dimension in units of its range when
+            // normalised, else in its own units (a span of exactly 1: the same bits).
+            let bounds = &self.problem.bounds;
+            let span = |d: usize| if params.normalise { bounds[d].1 - bounds[d].0 } else { 1.0 };
+            let radius = (0..x.len())
+                .map(|d| {
+                    let t = (g[d] - x[d]) / span(d);
+                    t * t
+                })
                 .sum::<f64>()
                 .sqrt();
 
@@ -498,8 +503,8 @@ impl Swarm {
                 0.0
             };
 
-            for (d, &(lo, hi)) in self.problem.bounds.iter().enumerate() {
-                let sample = g[d] + scale * self.direction[d];
+            for (d, &(lo, hi)) in bounds.iter().enumerate() {
+                let sample = g[d] + span(d) * (scale * self.direction[d]);
                 let mut new_x = params.w * v[d] + sample;
                 let mut new_v = new_x - x[d];
                 if new_x < lo {
@@ -789,49 +794,59 @@ mod tests {
 
     #[test]
     fn spso_sample_lies_in_the_hypersphere() {
-        // With w = 0 the new position is the hypersphere sample itself, which must
-        // lie within |G - x| of G.
-        let config = PsoConfig::new(6, 10, 2).with_variant(Variant::Spso2011(Spso2011Params {
-            w: 0.0,
-            ..Spso2011Params::default()
-        }));
-        let mut prob = problem(5, Goal::Minimize);
-        prob.bounds = vec![(-100.0, 100.0); 5];
-        let mut swarm = Swarm::new(config, prob).unwrap();
-        swarm.ask();
-        let f: Vec<f64> = (0..6).map(|i| i as f64).collect();
-        swarm.tell(&evals(&f)).unwrap();
-        let c = Spso2011Params::default().c;
-        for i in 0..6 {
-            let x = swarm.positions[i].clone();
-            let mut l = swarm.informants[i][0];
-            for &j in &swarm.informants[i] {
-                if swarm.best_fitness[j] < swarm.best_fitness[l] {
-                    l = j;
-                }
-            }
-            let (p, lb) = (
-                swarm.best_positions[i].clone(),
-                swarm.best_positions[l].clone(),
-            );
-            let g: Vec<f64> = (0..5)
-                .map(|d| {
-                    if l == i {
-                        x[d] + c * (p[d] - x[d]) / 2.0
-                    } else {
-                        x[d] + c * (p[d] + lb[d] - 2.0 * x[d]) / 3.0
+        // With w = 0 the new position is the hypersphere sample itself, which must lie
+        // within |G - x| of G: measured in units of each dimension's range when normalised
+        // (an ellipsoid in the raw coordinates of this box of unequal ranges), in raw units
+        // otherwise.
+        let bounds = vec![(-100.0, 100.0), (0.0, 1.0), (-1000.0, 1000.0), (0.0, 0.01), (-5.0, 5.0)];
+        for normalise in [false, true] {
+            let config = PsoConfig::new(6, 10, 2).with_variant(Variant::Spso2011(Spso2011Params {
+                w: 0.0,
+                normalise,
+                ..Spso2011Params::default()
+            }));
+            let mut prob = problem(5, Goal::Minimize);
+            prob.bounds = bounds.clone();
+            let mut swarm = Swarm::new(config, prob).unwrap();
+            swarm.ask();
+            let f: Vec<f64> = (0..6).map(|i| i as f64).collect();
+            swarm.tell(&evals(&f)).unwrap();
+            let c = Spso2011Params::default().c;
+            let span = |d: usize| if normalise { bounds[d].1 - bounds[d].0 } else { 1.0 };
+            // Distance in the hypersphere's metric.
+            let distance = |a: &[f64], b: &[f64]| norm(&(0..5).map(|d| (a[d] - b[d]) / span(d)).collect::<Vec<_>>());
+            for i in 0..6 {
+                let x = swarm.positions[i].clone();
+                let mut l = swarm.informants[i][0];
+                for &j in &swarm.informants[i] {
+                    if swarm.best_fitness[j] < swarm.best_fitness[l] {
+                        l = j;
                     }
-                })
-                .collect();
-            let radius = norm(&x.iter().zip(&g).map(|(a, b)| a - b).collect::<Vec<_>>());
-            let mut s = swarm.clone();
-            s.ask();
-            let moved = &s.positions[i];
-            let distance = norm(&moved.iter().zip(&g).map(|(a, b)| a - b).collect::<Vec<_>>());
-            assert!(
-                distance <= radius * (1.0 + 1e-12) + 1e-12,
-                "particle {i}: {distance} > {radius}"
-            );
+                }
+                let (p, lb) = (
+                    swarm.best_positions[i].clone(),
+                    swarm.best_positions[l].clone(),
+                );
+                let g: Vec<f64> = (0..5)
+                    .map(|d| {
+                        if l == i {
+                            x[d] + c * (p[d] - x[d]) / 2.0
+                        } else {
+                            x[d] + c * (p[d] + lb[d] - 2.0 * x[d]) / 3.0
+                        }
+                    })
+                    .collect();
+                let radius = distance(&x, &g);
+                let mut s = swarm.clone();
+                s.ask();
+                // Clipping at the box only moves a sample towards G's side of the wall
+                // (G lies inside the box), never farther from G.
+                let moved = distance(&s.positions[i], &g);
+                assert!(
+                    moved <= radius * (1.0 + 1e-12) + 1e-12,
+                    "normalise {normalise}, particle {i}: {moved} > {radius}"
+                );
+            }
         }
     }
 

@@ -3,7 +3,7 @@
 
 use pso::testfns::{TestFunction, TestObjective};
 use pso::{
-    BoundHandling, Evaluation, ProblemSignature, Pso, PsoConfig, RunStatus, SeedParams, Swarm,
+    BoundHandling, Evaluation, ProblemSignature, Pso, PsoConfig, RunStatus, SeedParams, Spso2011Params, Swarm,
     Variant,
 };
 
@@ -139,4 +139,47 @@ fn seed_variant_with_default_settings_optimises_but_spso2011_does_far_better() {
     let spso = run(Variant::default()).best().unwrap().fitness;
     println!("sphere-10D, 30 x 300: seed variant {last:e}, spso2011 {spso:e}");
     assert!(spso < last * 1e-6, "spso2011 {spso:e} vs seed {last:e}");
+}
+
+/// Best value SPSO-2011 finds on the sphere in coordinates of very different ranges,
+/// `f = Σ ((x_d − c_d) / s_d)²` over the box `[−s_d, s_d]` with `s_d` from 0.01 to 100 (a
+/// plain sphere in the unit box), with its hypersphere drawn scaled to the box or in the raw
+/// coordinates.
+fn anisotropic_sphere_best(normalise: bool) -> f64 {
+    let dim = 10;
+    let span = |d: usize| 10f64.powi(d as i32 % 5 - 2);
+    let problem = ProblemSignature {
+        dim,
+        bounds: (0..dim).map(|d| (-span(d), span(d))).collect(),
+        goal: pso::Goal::Minimize,
+        metric_names: vec![],
+    };
+    let config = PsoConfig::new(40, 500, 3).with_variant(Variant::Spso2011(Spso2011Params {
+        normalise,
+        ..Spso2011Params::default()
+    }));
+    let mut swarm = Swarm::new(config, problem).unwrap();
+    while !swarm.is_finished() {
+        let scores: Vec<Evaluation> = swarm
+            .ask()
+            .iter()
+            .map(|x| {
+                let value = (0..dim).map(|d| ((x[d] - 0.3 * span(d)) / span(d)).powi(2)).sum();
+                Evaluation::fitness_only(value)
+            })
+            .collect();
+        swarm.tell(&scores).unwrap();
+    }
+    swarm.best().unwrap().fitness
+}
+
+#[test]
+fn spso2011_scaled_to_the_box_searches_its_narrow_dimensions_too() {
+    // In raw coordinates the hypersphere's radius is set by the wide dimensions, and the
+    // narrow ones are thrown across their range and clipped at every move.
+    let scaled = anisotropic_sphere_best(true);
+    let raw = anisotropic_sphere_best(false);
+    println!("anisotropic sphere-10D, 20,000 evaluations: scaled {scaled:e}, raw {raw:e}");
+    assert!(scaled < 1e-8, "scaled {scaled:e}");
+    assert!(raw > 1e4 * scaled, "raw {raw:e} against scaled {scaled:e}");
 }
