@@ -162,11 +162,12 @@ pub struct SwarmArgs {
     /// Update rule: the report's Eq. 8-9 (`seed`) or SPSO-2011.
     #[arg(long = "pso", value_enum, default_value = "spso2011")]
     pub variant: PsoVariant,
-    /// SPSO-2011 only: draw its hypersphere scaled to each parameter's range instead of in
-    /// the parameters' own units, where the stiffness knots (0-400) set its size and the angle
-    /// and phase knots end up on their bounds (see the README's comparison).
+    /// SPSO-2011 only: draw its hypersphere in the parameters' own units, as the standard is
+    /// written and as runs before 2026-12-16 did, instead of scaled to each parameter's range
+    /// (in raw units the stiffness knots, 0-400, set its size and the angle and phase knots
+    /// end up on their bounds; see the README's comparison).
     #[arg(long)]
-    pub normalise: bool,
+    pub raw_coordinates: bool,
 }
 
 impl SwarmArgs {
@@ -175,7 +176,7 @@ impl SwarmArgs {
         match self.variant {
             PsoVariant::Seed => pso::Variant::Seed(pso::SeedParams::default()),
             PsoVariant::Spso2011 => pso::Variant::Spso2011(pso::Spso2011Params {
-                normalise: self.normalise,
+                normalise: !self.raw_coordinates,
                 ..pso::Spso2011Params::default()
             }),
         }
@@ -823,10 +824,11 @@ pub struct BestSummary {
     pub positive_work_j: f64,
     /// Heel strikes, alternation and one steady cycle against Winter's.
     pub gait: crate::gait::GaitSummary,
-    /// The same parameters re-run at half the communication step (and so half the body's
-    /// internal step): a gait that only works at the optimised step exploits integration
+    /// The same parameters re-run at a quarter of the communication step (and so of the
+    /// body's internal step), a step the optimiser's check runs (at half the step by default)
+    /// never saw: a gait that only works at the steps it was tuned at exploits integration
     /// error rather than walking.
-    pub half_step: StepCheck,
+    pub quarter_step: StepCheck,
 }
 
 /// A re-run of the best parameters at another communication step.
@@ -910,15 +912,15 @@ fn best_gait(
         let title = format!("steady stride from {:.2} s, every 0.05 s (spread 0.4 m apart)", cycle.start_s);
         crate::plots::stick_figures(&dir.join("walk_stride.png"), &title, &crate::plots::spread_poses(&stride, 0.4), 0.0)?;
     }
-    let half_step = step_check(objective, position, objective.settings.step / 2.0)?;
+    let quarter_step = step_check(objective, position, objective.settings.step / 4.0)?;
     println!(
-        "at half the step ({} s): {}; {:.3} s, distance {:.3} m, fitness {:.6}{}",
-        half_step.step_s,
-        half_step.stop,
-        half_step.time_s,
-        half_step.distance_m,
-        half_step.fitness,
-        if half_step.completed == (outcome.stop == crate::scoring::StopReason::Completed) {
+        "at a quarter of the step ({} s): {}; {:.3} s, distance {:.3} m, fitness {:.6}{}",
+        quarter_step.step_s,
+        quarter_step.stop,
+        quarter_step.time_s,
+        quarter_step.distance_m,
+        quarter_step.fitness,
+        if quarter_step.completed == (outcome.stop == crate::scoring::StopReason::Completed) {
             ""
         } else {
             "  <- NOT robust to the step size"
@@ -934,7 +936,7 @@ fn best_gait(
         mean_speed_mps: m.mean_speed(),
         positive_work_j: m.positive_work,
         gait,
-        half_step,
+        quarter_step,
     };
     let path = dir.join("summary.json");
     let text = serde_json::to_string_pretty(&summary).map_err(|e| Error::Optimize(e.to_string()))?;

@@ -41,10 +41,12 @@ pub struct ObjectiveSettings {
 }
 
 /// The default [`ObjectiveSettings::check_step_ratio`] of `orchestrator optimize`: a check
-/// run at 0.9·h costs about 1.1 runs, made only for the scores that beat their particle's
-/// best (a minority: the default optimisation ran in 80 s instead of 141 s with a check run
-/// for every position).
-pub const DEFAULT_CHECK_STEP_RATIO: f64 = 0.9;
+/// run at h/2 costs about two runs, made only for the scores that beat their particle's best
+/// (a minority). With checks at 0.9·h (the default until 2026-12-16, when the swarm still
+/// searched in raw coordinates) the scaled search's best gaits fell at h/2 for three seeds of
+/// eight; with checks at h/2 all eight walked the 10 s also at h/4, 0.8·h and 1.1·h, and the
+/// mean best fitness was higher (see the README's comparison).
+pub const DEFAULT_CHECK_STEP_RATIO: f64 = 0.5;
 
 impl ObjectiveSettings {
     /// The walking system these settings describe, resolved against the FMUs or the cores.

@@ -65,8 +65,8 @@ const REFERENCE_STEP: f64 = 0.0625e-3;
 
 /// As the communication step shrinks, 4 s of the example gait's walk (start-up and three
 /// strides, with the body's step fixed at the reference's) converges to the 0.0625 ms
-/// reference at the first order of the zero-order hold. (From 4 ms down it cannot: tuned at
-/// 1 ms, the gait falls after 0.44 s at h = 4 ms.)
+/// reference at the first order of the zero-order hold. (This gait also walks the 10 s at
+/// h = 4 ms; the previous example, tuned with checks at 0.9·h only, fell after 0.44 s there.)
 #[test]
 fn coupled_walk_converges_as_the_step_shrinks() {
     let stop_time = 4.0;
@@ -103,7 +103,7 @@ fn coupled_walk_converges_as_the_step_shrinks() {
     eprintln!("max joint-angle error vs h = {REFERENCE_STEP} s: {errors:?}; observed orders {order_coarse:.2}, {order_fine:.2}");
     assert!(errors[0] > errors[1] && errors[1] > errors[2], "errors must shrink with h: {errors:?}");
     assert!(errors[0] < 0.01, "h = 1 ms is within 0.01 rad of the reference: {errors:?}");
-    // zero-order hold: first order (measured 1.02 and 1.19)
+    // zero-order hold: first order (measured 1.08 and 1.23)
     for order in [order_coarse, order_fine] {
         assert!((0.8..1.6).contains(&order), "observed orders {order_coarse:.2}, {order_fine:.2} (expected about 1)");
     }
@@ -278,7 +278,7 @@ fn walk_scenario_compares_with_winter_from_any_directory() {
     assert!(output.status.success(), "{stderr}");
     let line = stdout.lines().find(|l| l.starts_with("correlation with Winter: hip r = ")).unwrap_or_else(|| panic!("no correlation in:\n{stdout}"));
     let hip: f64 = line["correlation with Winter: hip r = ".len()..].split(',').next().and_then(|r| r.trim().parse().ok()).expect("hip r");
-    // The example gait's hip follows Winter's closely (measured 0.973 over its steady stride).
+    // The example gait's hip follows Winter's closely (measured 0.917 over its steady stride).
     assert!(hip > 0.9, "{line}");
     assert!(dir.path().join("out/walk_joint_angles.png").is_file());
     // A --data-dir without the file is an error, not a plot quietly without Winter's curves.

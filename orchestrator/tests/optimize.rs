@@ -59,22 +59,22 @@ fn optimize_refuses_an_existing_run_directory() {
 }
 
 #[test]
-fn normalise_is_recorded_in_the_run_and_changes_the_moves() {
+fn the_swarm_coordinates_are_recorded_in_the_run_and_change_the_moves() {
     let dir = tempfile::tempdir().expect("tempdir");
-    let (plain, scaled) = (dir.path().join("plain"), dir.path().join("scaled"));
-    assert!(optimize(&plain, "1").status.success());
-    let output = optimize_with(&scaled, "1", &["--normalise"]);
+    let (scaled, raw) = (dir.path().join("scaled"), dir.path().join("raw"));
+    assert!(optimize(&scaled, "1").status.success());
+    let output = optimize_with(&raw, "1", &["--raw-coordinates"]);
     assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
     let config = |dir: &std::path::Path| -> serde_json::Value {
         serde_json::from_str(&std::fs::read_to_string(dir.join("config.json")).expect("config.json")).expect("json")
     };
-    // The option is part of the result-determining configuration, so a resume keeps it.
+    // Part of the result-determining configuration, so a resume keeps it.
     let variant = |dir: &std::path::Path| config(dir)["pso"]["variant"].clone();
-    assert_eq!(variant(&plain)["normalise"], serde_json::Value::Bool(false), "{}", config(&plain));
     assert_eq!(variant(&scaled)["normalise"], serde_json::Value::Bool(true), "{}", config(&scaled));
+    assert_eq!(variant(&raw)["normalise"], serde_json::Value::Bool(false), "{}", config(&raw));
     // The same seed draws the same first swarm; the second iteration's moves differ.
     let history = |dir: &std::path::Path| std::fs::read_to_string(dir.join("history.csv")).expect("history");
-    let (a, b) = (history(&plain), history(&scaled));
+    let (a, b) = (history(&scaled), history(&raw));
     assert_eq!(a.lines().nth(1), b.lines().nth(1), "iteration 1 is the initial swarm");
     assert_ne!(a.lines().nth(2), b.lines().nth(2), "iteration 2 must move differently");
 }

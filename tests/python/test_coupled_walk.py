@@ -121,7 +121,7 @@ def test_python_lockstep_master_equals_orchestrator(tmp_path, body_fmu, controll
 def test_example_gait_walks_ten_seconds_in_fmpy(tmp_path, body_fmu, controller_fmu):
     """The shipped FMUs walk in another master: the committed example gait
     (orchestrator/gaits/eq10-seed1.json, 72 controller start values) run by the FMPy lockstep
-    master above walks the whole 10 s, about 14.9 m, as our orchestrator does, step for step."""
+    master above walks the whole 10 s, about 15.5 m, as our orchestrator does, step for step."""
     gait = json.loads((ROOT / "orchestrator" / "gaits" / "eq10-seed1.json").read_text())
     assert len(gait) == 72
     stop_time, step = 10.0, 1e-3
