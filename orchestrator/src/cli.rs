@@ -163,7 +163,7 @@ pub struct SwarmArgs {
     #[arg(long = "pso", value_enum, default_value = "spso2011")]
     pub variant: PsoVariant,
     /// SPSO-2011 only: draw its hypersphere in the parameters' own units, as the standard is
-    /// written and as runs before 2026-12-16 did, instead of scaled to each parameter's range
+    /// written and as runs until 2026-12-16's evening did, instead of scaled to each parameter's range
     /// (in raw units the stiffness knots, 0-400, set its size and the angle and phase knots
     /// end up on their bounds; see the README's comparison).
     #[arg(long)]
@@ -171,14 +171,18 @@ pub struct SwarmArgs {
 }
 
 impl SwarmArgs {
-    /// The [`pso::Variant`] these options select.
-    pub fn variant(&self) -> pso::Variant {
+    /// The [`pso::Variant`] these options select; `--raw-coordinates` with `--pso seed`, whose
+    /// update has no hypersphere, is refused rather than ignored.
+    pub fn variant(&self) -> Result<pso::Variant, Error> {
         match self.variant {
-            PsoVariant::Seed => pso::Variant::Seed(pso::SeedParams::default()),
-            PsoVariant::Spso2011 => pso::Variant::Spso2011(pso::Spso2011Params {
+            PsoVariant::Seed if self.raw_coordinates => Err(Error::Usage(
+                "--raw-coordinates applies to --pso spso2011 only (the seed variant moves each coordinate on its own)".into(),
+            )),
+            PsoVariant::Seed => Ok(pso::Variant::Seed(pso::SeedParams::default())),
+            PsoVariant::Spso2011 => Ok(pso::Variant::Spso2011(pso::Spso2011Params {
                 normalise: !self.raw_coordinates,
                 ..pso::Spso2011Params::default()
-            }),
+            })),
         }
     }
 }
@@ -224,6 +228,8 @@ pub fn run_optimize(args: OptimizeArgs) -> Result<RunEnd, Error> {
 
     // Read before the run, so that a bad --data-dir fails now and not after the optimisation.
     let normative = crate::plots::NormativeCycle::from_dir_or_builtin(args.data_dir.as_deref())?;
+    // Checked before a run directory exists (a resume reads its variant from the run).
+    let variant = args.swarm.variant()?;
     let (objective, dir, resumed) = match &args.resume {
         Some(path) => {
             let dir = pso::RunDir::open(path).map_err(pso_error)?;
@@ -259,7 +265,7 @@ pub fn run_optimize(args: OptimizeArgs) -> Result<RunEnd, Error> {
     let pso_run = if resumed {
         pso::Pso::resume(&objective, dir).map_err(pso_error)?
     } else {
-        let config = pso::PsoConfig::new(args.particles, args.iterations, args.seed).with_variant(args.swarm.variant());
+        let config = pso::PsoConfig::new(args.particles, args.iterations, args.seed).with_variant(variant);
         let info = serde_json::to_value(&objective.settings).map_err(|e| Error::Optimize(e.to_string()))?;
         pso::Pso::new(&objective, config).map_err(pso_error)?.run_dir(dir, info)
     };
@@ -604,7 +610,7 @@ fn timed_run(
     threads: usize,
     dir: &std::path::Path,
 ) -> Result<(BenchRun, pso::RunOutcome), Error> {
-    let config = pso::PsoConfig::new(args.particles, iterations, args.seed).with_variant(args.swarm.variant());
+    let config = pso::PsoConfig::new(args.particles, iterations, args.seed).with_variant(args.swarm.variant()?);
     let info = serde_json::to_value(&objective.settings).map_err(|e| Error::Optimize(e.to_string()))?;
     let run_dir = pso::RunDir::create(dir).map_err(pso_error)?;
     let load_before = load_average();
@@ -661,6 +667,7 @@ pub fn run_bench(args: BenchArgs) -> Result<(), Error> {
     };
     let objective = WalkingObjective::new(settings)?;
     let normative = crate::plots::NormativeCycle::from_dir_or_builtin(args.data_dir.as_deref())?;
+    args.swarm.variant()?; // refused options fail before any output directory exists
     // A temporary directory lives (and is removed) with `temporary`.
     let (out_dir, temporary) = match &args.out_dir {
         Some(dir) => {

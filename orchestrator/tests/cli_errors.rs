@@ -167,3 +167,18 @@ fn bad_check_step_ratio() {
         assert!(!run_dir.exists(), "{} was created", run_dir.display());
     }
 }
+
+/// `--raw-coordinates` shapes SPSO-2011's hypersphere; with the seed variant, which has none,
+/// it is refused rather than ignored, before a run directory exists.
+#[test]
+fn raw_coordinates_without_spso2011() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let run_dir = dir.path().join("run");
+    let run_dir_arg = run_dir.to_string_lossy().into_owned();
+    let args = [
+        "optimize", "--in-process", "--quiet", "--particles", "4", "--iterations", "1", "--pso", "seed",
+        "--raw-coordinates", "--run-dir", &run_dir_arg,
+    ];
+    assert_fails_with(&args, &["--raw-coordinates", "spso2011"]);
+    assert!(!run_dir.exists(), "{} was created", run_dir.display());
+}

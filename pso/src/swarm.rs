@@ -153,6 +153,7 @@ impl Swarm {
     pub fn new(config: PsoConfig, problem: ProblemSignature) -> Result<Self> {
         config.validate()?;
         problem.validate()?;
+        check_scalable(&config, &problem)?;
         let n = config.particles;
         let mut positions = Vec::with_capacity(n);
         let mut velocities = Vec::with_capacity(n);
@@ -213,6 +214,7 @@ impl Swarm {
     ) -> Result<Self> {
         config.validate()?;
         problem.validate()?;
+        check_scalable(&config, &problem)?;
         check_state(&config, &problem, &state)?;
         let n = config.particles;
         let mut swarm = Swarm {
@@ -521,6 +523,19 @@ impl Swarm {
     }
 }
 
+/// With [`Spso2011Params::normalise`] every box width `upper − lower` must be a finite number
+/// (bounds of ±1e308 are finite, their difference is not): the move divides and multiplies by it.
+fn check_scalable(config: &PsoConfig, problem: &ProblemSignature) -> Result<()> {
+    if let Variant::Spso2011(Spso2011Params { normalise: true, .. }) = config.variant {
+        if let Some((d, &(lo, hi))) = problem.bounds.iter().enumerate().find(|(_, &(lo, hi))| !(hi - lo).is_finite()) {
+            return Err(PsoError::InvalidConfig(format!(
+                "normalise needs every box width to be a finite number: dimension {d} spans [{lo}, {hi}]"
+            )));
+        }
+    }
+    Ok(())
+}
+
 /// SPSO-2011 adaptive random topology: every particle informs itself and
 /// `k` particles drawn uniformly (with replacement) from the swarm.
 fn draw_informants(rng: &mut StreamRng, n: usize, k: usize) -> Vec<Vec<usize>> {
@@ -790,6 +805,17 @@ mod tests {
             swarm.tell(&evals(&f)).unwrap();
         }
         assert!(swarm.best().unwrap().fitness < 1e-3);
+    }
+
+    #[test]
+    fn normalise_refuses_a_box_whose_width_overflows() {
+        let scaled = |normalise| {
+            PsoConfig::new(4, 2, 1).with_variant(Variant::Spso2011(Spso2011Params { normalise, ..Spso2011Params::default() }))
+        };
+        let mut prob = problem(2, Goal::Minimize);
+        prob.bounds = vec![(0.0, 1.0), (-1e308, 1e308)];
+        assert!(matches!(Swarm::new(scaled(true), prob.clone()), Err(PsoError::InvalidConfig(m)) if m.contains("dimension 1")));
+        assert!(Swarm::new(scaled(false), prob).is_ok());
     }
 
     #[test]
