@@ -606,11 +606,12 @@ fn ceiling_round(
 fn timed_run(
     objective: &crate::optimize::WalkingObjective,
     args: &BenchArgs,
+    variant: &pso::Variant,
     iterations: usize,
     threads: usize,
     dir: &std::path::Path,
 ) -> Result<(BenchRun, pso::RunOutcome), Error> {
-    let config = pso::PsoConfig::new(args.particles, iterations, args.seed).with_variant(args.swarm.variant()?);
+    let config = pso::PsoConfig::new(args.particles, iterations, args.seed).with_variant(variant.clone());
     let info = serde_json::to_value(&objective.settings).map_err(|e| Error::Optimize(e.to_string()))?;
     let run_dir = pso::RunDir::create(dir).map_err(pso_error)?;
     let load_before = load_average();
@@ -667,7 +668,8 @@ pub fn run_bench(args: BenchArgs) -> Result<(), Error> {
     };
     let objective = WalkingObjective::new(settings)?;
     let normative = crate::plots::NormativeCycle::from_dir_or_builtin(args.data_dir.as_deref())?;
-    args.swarm.variant()?; // refused options fail before any output directory exists
+    // Refused options fail before any output directory exists.
+    let variant = args.swarm.variant()?;
     // A temporary directory lives (and is removed) with `temporary`.
     let (out_dir, temporary) = match &args.out_dir {
         Some(dir) => {
@@ -709,7 +711,7 @@ pub fn run_bench(args: BenchArgs) -> Result<(), Error> {
     };
     if args.iterations > 0 {
         let dir = out_dir.join("full");
-        let (run, outcome) = timed_run(&objective, &args, args.iterations, args.threads, &dir)?;
+        let (run, outcome) = timed_run(&objective, &args, &variant, args.iterations, args.threads, &dir)?;
         report.full = Some(run);
         report.peak_resident_mib = peak_resident_mib();
         println!(
@@ -732,7 +734,7 @@ pub fn run_bench(args: BenchArgs) -> Result<(), Error> {
         for repeat in 1..=args.repeats {
             for threads in [1, args.threads] {
                 let dir = out_dir.join(format!("speedup-{threads}-threads-{repeat}"));
-                let (run, _) = timed_run(&objective, &args, args.speedup_iterations, threads, &dir)?;
+                let (run, _) = timed_run(&objective, &args, &variant, args.speedup_iterations, threads, &dir)?;
                 report.speedup_runs.push(run);
                 let history = dir.join(pso::RunDir::HISTORY);
                 histories.push(std::fs::read_to_string(&history).map_err(|e| Error::io(format!("reading {}", history.display()), e))?);

@@ -151,9 +151,7 @@ impl Swarm {
     /// used for both variants; the seed variant then applies its clamp), each
     /// particle from its own stream; for SPSO-2011 also the first informant links.
     pub fn new(config: PsoConfig, problem: ProblemSignature) -> Result<Self> {
-        config.validate()?;
-        problem.validate()?;
-        check_scalable(&config, &problem)?;
+        validate(&config, &problem)?;
         let n = config.particles;
         let mut positions = Vec::with_capacity(n);
         let mut velocities = Vec::with_capacity(n);
@@ -212,9 +210,7 @@ impl Swarm {
         problem: ProblemSignature,
         state: SwarmState,
     ) -> Result<Self> {
-        config.validate()?;
-        problem.validate()?;
-        check_scalable(&config, &problem)?;
+        validate(&config, &problem)?;
         check_state(&config, &problem, &state)?;
         let n = config.particles;
         let mut swarm = Swarm {
@@ -523,9 +519,12 @@ impl Swarm {
     }
 }
 
-/// With [`Spso2011Params::normalise`] every box width `upper − lower` must be a finite number
+/// The configuration and the problem each on their own, and together: with
+/// [`Spso2011Params::normalise`] every box width `upper − lower` must be a finite number
 /// (bounds of ±1e308 are finite, their difference is not): the move divides and multiplies by it.
-fn check_scalable(config: &PsoConfig, problem: &ProblemSignature) -> Result<()> {
+fn validate(config: &PsoConfig, problem: &ProblemSignature) -> Result<()> {
+    config.validate()?;
+    problem.validate()?;
     if let Variant::Spso2011(Spso2011Params { normalise: true, .. }) = config.variant {
         if let Some((d, &(lo, hi))) = problem.bounds.iter().enumerate().find(|(_, &(lo, hi))| !(hi - lo).is_finite()) {
             return Err(PsoError::InvalidConfig(format!(
