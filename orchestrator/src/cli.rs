@@ -115,7 +115,7 @@ pub struct OptimizeArgs {
     #[arg(long, default_value_t = 60)]
     pub particles: usize,
     /// Iterations.
-    #[arg(long, default_value_t = 300)]
+    #[arg(long, default_value_t = DEFAULT_ITERATIONS)]
     pub iterations: usize,
     #[command(flatten)]
     pub swarm: SwarmArgs,
@@ -369,14 +369,18 @@ pub struct BenchArgs {
     #[arg(long, default_value_t = 60)]
     pub particles: usize,
     /// Iterations of the full run (0: skip it).
-    #[arg(long, default_value_t = 300)]
+    #[arg(long, default_value_t = DEFAULT_ITERATIONS)]
     pub iterations: usize,
     /// Worker threads of the full run; the speed-up is measured from 1 to this many.
     #[arg(long, default_value_t = 2)]
     pub threads: usize,
-    /// Iterations of each speed-up run (0: skip the speed-up measurement).
-    #[arg(long, default_value_t = 20)]
-    pub speedup_iterations: usize,
+    /// Iterations of each speed-up run (0: skip the speed-up measurement). Default: as many
+    /// as the full run (300 when it is skipped), so that the speed-up is that of the default
+    /// optimisation: a short run weights the first iterations, whose batches of quick falls
+    /// lose more to the wait at the end of each synchronous iteration (60 x 20 read 1.86x where
+    /// 60 x 300 read 1.92x and 1.93x on 2026-12-17).
+    #[arg(long)]
+    pub speedup_iterations: Option<usize>,
     /// Positions per thread of the parallel-ceiling measurement, made before the speed-up
     /// runs (0: skip it). A random position is a gait that falls almost at once (a few ms
     /// of computing), so a few hundred are needed for seconds of work.
@@ -466,6 +470,10 @@ pub struct BenchReport {
 
 /// Default of `--ceiling-positions`.
 pub const CEILING_POSITIONS: usize = 250;
+
+/// The report's iteration count: the default of `optimize --iterations` and of the benchmark's
+/// full run.
+pub const DEFAULT_ITERATIONS: usize = 300;
 
 /// The speed-up the machine gives with no synchronisation at all: the same evaluations,
 /// once on 1 thread and once split over `threads` threads that never wait for one another.
@@ -729,12 +737,17 @@ pub fn run_bench(args: BenchArgs) -> Result<(), Error> {
         report.parallel_ceiling =
             Some(measure_parallel_ceiling(&objective, &positions, args.threads, args.repeats as usize)?);
     }
-    if args.speedup_iterations > 0 {
+    let speedup_iterations = args.speedup_iterations.unwrap_or(if args.iterations > 0 {
+        args.iterations
+    } else {
+        DEFAULT_ITERATIONS
+    });
+    if speedup_iterations > 0 {
         let mut histories = Vec::new();
         for repeat in 1..=args.repeats {
             for threads in [1, args.threads] {
                 let dir = out_dir.join(format!("speedup-{threads}-threads-{repeat}"));
-                let (run, _) = timed_run(&objective, &args, &variant, args.speedup_iterations, threads, &dir)?;
+                let (run, _) = timed_run(&objective, &args, &variant, speedup_iterations, threads, &dir)?;
                 report.speedup_runs.push(run);
                 let history = dir.join(pso::RunDir::HISTORY);
                 histories.push(std::fs::read_to_string(&history).map_err(|e| Error::io(format!("reading {}", history.display()), e))?);

@@ -78,3 +78,27 @@ fn the_swarm_coordinates_are_recorded_in_the_run_and_change_the_moves() {
     assert_eq!(a.lines().nth(1), b.lines().nth(1), "iteration 1 is the initial swarm");
     assert_ne!(a.lines().nth(2), b.lines().nth(2), "iteration 2 must move differently");
 }
+
+/// `bench-optimize` end to end on a tiny swarm: the full run, the parallel ceiling and the
+/// speed-up pair, whose runs are as long as the full run unless told otherwise and give the
+/// same history on 1 and on 2 threads.
+#[test]
+fn bench_optimize_times_a_full_run_and_a_speed_up_pair_of_the_same_length() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("bench");
+    let output = Command::new(env!("CARGO_BIN_EXE_orchestrator"))
+        .args(["bench-optimize", "--particles", "4", "--iterations", "3", "--ceiling-positions", "2", "--out-dir"])
+        .arg(&out)
+        .output()
+        .expect("run orchestrator");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let text = std::fs::read_to_string(out.join("bench.json")).expect("bench.json");
+    let report: serde_json::Value = serde_json::from_str(&text).expect("json");
+    assert_eq!(report["full"]["iterations"], 3, "{text}");
+    let runs = report["speedup_runs"].as_array().expect("speed-up runs");
+    let threads: Vec<_> = runs.iter().map(|r| (r["iterations"].as_u64(), r["threads"].as_u64())).collect();
+    assert_eq!(threads, [(Some(3), Some(1)), (Some(3), Some(2))], "{text}");
+    assert_eq!(report["speedup_runs_identical"], true, "{text}");
+    assert!(report["speedup"].as_f64().is_some_and(|s| s > 0.0), "{text}");
+    assert!(report["parallel_ceiling"]["ceiling"].as_f64().is_some_and(|c| c > 0.0), "{text}");
+}
