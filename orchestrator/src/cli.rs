@@ -428,7 +428,8 @@ pub struct BenchRun {
     pub evaluation_s: f64,
     /// Of `wall_s`: the serial swarm update (moves and best updates).
     pub swarm_update_s: f64,
-    /// Of `wall_s`: the serial writes of history, best record and checkpoints (with fsync).
+    /// Of `wall_s`: waiting for the writes of history, best record and checkpoints (the last
+    /// two are written with their fsyncs by a thread of their own while the next batch runs).
     pub recording_s: f64,
     pub evaluations: u64,
     pub evaluations_per_second: f64,

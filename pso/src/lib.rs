@@ -64,6 +64,7 @@ mod error;
 mod evaluator;
 pub mod json_f64;
 mod objective;
+mod recorder;
 mod rng;
 mod run_dir;
 mod runner;

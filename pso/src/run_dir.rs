@@ -11,7 +11,8 @@
 //! `config.json`, `checkpoint.json` and `best.json` are written to a temporary
 //! file, flushed to disk (`fsync`), renamed over the old file and the directory
 //! is synced, so a crash leaves either the old or the new version, never a
-//! torn one. `history.csv` is appended without syncing; on resume it is
+//! torn one. During a run the checkpoints and best records are written by
+//! [`crate::recorder::Recorder`]'s thread, at most one iteration behind. `history.csv` is appended without syncing; on resume it is
 //! regenerated from the checkpoint's history, which makes it consistent with the
 //! state the run continues from.
 
@@ -283,7 +284,8 @@ impl RunDir {
         })
     }
 
-    pub(crate) fn write_checkpoint(&self, checkpoint: &CheckpointView<'_>) -> Result<()> {
+    /// Writes a [`Checkpoint`] or its borrowing twin [`CheckpointView`].
+    pub(crate) fn write_checkpoint(&self, checkpoint: &impl Serialize) -> Result<()> {
         write_atomic(&self.file(Self::CHECKPOINT), |w| {
             serde_json::to_writer(w, checkpoint)
         })

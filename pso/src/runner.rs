@@ -7,6 +7,7 @@ use crate::config::PsoConfig;
 use crate::error::{PsoError, Result};
 use crate::evaluator::{BatchOutcome, Evaluator};
 use crate::objective::{Objective, ProblemSignature};
+use crate::recorder::{Record, Recorder};
 use crate::run_dir::{
     BestRecord, Checkpoint, CheckpointView, HistoryWriter, RunConfig, RunDir, FORMAT_VERSION,
 };
@@ -50,7 +51,9 @@ pub struct RunTiming {
     pub evaluation: Duration,
     /// The optimiser's own arithmetic: moves (`ask`) and best updates (`tell`).
     pub swarm_update: Duration,
-    /// Writing history, best record and checkpoints (including fsync).
+    /// Writing history, best record and checkpoints: the time the optimiser waited for it
+    /// (checkpoints and best records are written by a thread of their own while the next
+    /// batch is evaluated; this counts handing them over and the wait for the last ones).
     pub recording: Duration,
     /// Evaluations performed in this session.
     pub evaluations: u64,
@@ -308,12 +311,25 @@ impl<'a, O: Objective> Pso<'a, O> {
             let stop = self.stop;
             std::thread::scope(|scope| -> Result<RunStatus> {
                 let mut evaluator = Evaluator::start(scope, objective, threads, stop)?;
-                self.drive(
+                let mut recorder = self
+                    .output
+                    .as_ref()
+                    .map(|output| Recorder::start(scope, output.dir().clone()));
+                let status = self.drive(
                     &mut evaluator,
+                    recorder.as_mut(),
                     history_writer.as_mut(),
                     &metric_names,
                     &mut timing,
-                )
+                );
+                // Every record handed over is on disk before the run returns, also after an
+                // error (whose report comes first).
+                let t = Instant::now();
+                let written = recorder.as_mut().map_or(Ok(()), Recorder::finish);
+                timing.recording += t.elapsed();
+                let status = status?;
+                written?;
+                Ok(status)
             })?
         };
 
@@ -338,6 +354,7 @@ impl<'a, O: Objective> Pso<'a, O> {
     fn drive(
         &mut self,
         evaluator: &mut Evaluator<'_, O>,
+        mut recorder: Option<&mut Recorder<'_>>,
         mut history_writer: Option<&mut HistoryWriter>,
         metric_names: &[String],
         timing: &mut RunTiming,
@@ -351,7 +368,7 @@ impl<'a, O: Objective> Pso<'a, O> {
                 return Ok(RunStatus::Completed);
             }
             if self.stop_requested() {
-                self.write_checkpoint()?;
+                self.record_checkpoint(recorder.as_deref_mut())?;
                 return Ok(RunStatus::Interrupted);
             }
 
@@ -368,7 +385,7 @@ impl<'a, O: Objective> Pso<'a, O> {
                 BatchOutcome::Done(e) => e,
                 BatchOutcome::Stopped => {
                     // The moved positions are saved as awaiting evaluation.
-                    self.write_checkpoint()?;
+                    self.record_checkpoint(recorder.as_deref_mut())?;
                     return Ok(RunStatus::Interrupted);
                 }
             };
@@ -383,18 +400,17 @@ impl<'a, O: Objective> Pso<'a, O> {
                 writer.append(&told.record)?;
             }
             self.history.push(told.record.clone());
-            if let (Some(output), true) = (&self.output, told.improved) {
+            if let (Some(recorder), true) = (recorder.as_deref_mut(), told.improved) {
                 if let Some(best) = self.swarm.best() {
                     let parameters = self.parameters.as_ref().map(|hook| hook(&best.position));
-                    output
-                        .dir()
-                        .write_best(&BestRecord::new(best, metric_names, parameters))?;
+                    let record = BestRecord::new(best, metric_names, parameters);
+                    recorder.submit(Record::Best(Box::new(record)))?;
                 }
             }
             let iteration = self.swarm.iteration();
             since_checkpoint += 1;
             if since_checkpoint >= self.checkpoint_every || self.swarm.is_finished() {
-                self.write_checkpoint()?;
+                self.record_checkpoint(recorder.as_deref_mut())?;
                 since_checkpoint = 0;
             }
             timing.recording += t.elapsed();
@@ -418,6 +434,21 @@ impl<'a, O: Objective> Pso<'a, O> {
         }
     }
 
+    /// Hands the present state to the writer thread (a copy: the swarm moves on meanwhile).
+    fn record_checkpoint(&self, recorder: Option<&mut Recorder<'_>>) -> Result<()> {
+        let Some(recorder) = recorder else {
+            return Ok(());
+        };
+        recorder.submit(Record::Checkpoint(Box::new(Checkpoint {
+            format_version: FORMAT_VERSION,
+            config: self.swarm.config().clone(),
+            problem: self.swarm.problem().clone(),
+            state: self.swarm.state(),
+            history: self.history.clone(),
+        })))
+    }
+
+    /// Writes the present state at once (before the run's threads start).
     fn write_checkpoint(&self) -> Result<()> {
         let Some(output) = &self.output else {
             return Ok(());

@@ -366,3 +366,36 @@ fn killed_before_the_first_checkpoint_restarts_from_scratch() {
         .unwrap();
     assert_same_files(&tmp.path().join("whole"), &crashed);
 }
+
+/// A checkpoint that cannot be written (written by the run's writer thread while the next
+/// batch is evaluated) stops the run with an error naming the file, neither lost nor a hang;
+/// the checkpoint before it stays on disk, complete.
+#[test]
+fn a_checkpoint_that_cannot_be_written_stops_the_run_with_its_error() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("run");
+    let blocker = dir.join(format!("{}.tmp", RunDir::CHECKPOINT));
+    let objective = objective();
+    let result = Pso::new(&objective, PsoConfig::new(8, 50, 3))
+        .unwrap()
+        .on_progress(|progress| {
+            if progress.iteration == 2 {
+                // A directory where the next checkpoint's temporary file goes. The writer may
+                // still be writing this iteration's checkpoint through that name: wait for
+                // the name to be free.
+                while fs::create_dir(&blocker).is_err() {
+                    std::thread::sleep(std::time::Duration::from_millis(1));
+                }
+            }
+        })
+        .run_dir(RunDir::create(&dir).unwrap(), info())
+        .run();
+    match result {
+        Err(PsoError::Io { path, .. }) => assert_eq!(path, blocker),
+        other => panic!("expected the checkpoint's I/O error, got {other:?}"),
+    }
+    let text = fs::read_to_string(dir.join(RunDir::CHECKPOINT)).unwrap();
+    let checkpoint: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let iteration = checkpoint["state"]["iteration"].as_u64().unwrap();
+    assert!((1..=2).contains(&iteration), "checkpoint of iteration {iteration}");
+}
