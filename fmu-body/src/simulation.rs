@@ -235,7 +235,8 @@ impl Body {
     /// `solver.step` and, if `h` is not a multiple, one last shorter step. On failure the state
     /// before the call is kept.
     pub fn step(&mut self, h: f64) -> Result<(), StepError> {
-        if !(h.is_finite() && h > 0.0) {
+        // Two comparisons (a NaN fails both), cheaper than `is_finite` and `> 0`.
+        if !(h > 0.0 && h < f64::INFINITY) {
             return Err(StepError::InvalidStepSize(h));
         }
         let saved = self.state;
