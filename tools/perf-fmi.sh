@@ -15,17 +15,21 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 evaluations=${1:-3000}
 data=$(mktemp)
 extracted=()
-cleanup() { rm -f "$data"; for dir in "${extracted[@]}"; do rm -rf "$dir"; done; }
+cleanup() { rm -f "$data"; for dir in ${extracted[@]+"${extracted[@]}"}; do rm -rf "$dir"; done; }
 trap cleanup EXIT
 perf record -F 10000 -e cpu-clock -o "$data" \
-    "$root/target/release/examples/evaluation_loop" fmi "$evaluations" >/dev/null 2>&1
+    "$root/target/release/examples/evaluation_loop" fmi "$evaluations" >/dev/null
 for fmu in body controller; do
     # (grep stops at the first match; the pipe's SIGPIPE is not an error here)
     library=$( (perf script -i "$data" --show-mmap-events 2>/dev/null || true) \
-        | grep -m1 -o "/tmp/orchestrator-fmu-[A-Za-z0-9]*/binaries/linux64/$fmu.so" || true)
+        | grep -m1 -o "${TMPDIR:-/tmp}/orchestrator-fmu-[A-Za-z0-9]*/binaries/linux64/$fmu.so" || true)
     if [[ -n $library ]]; then
         dir=${library%/binaries/*}
-        mkdir -p "$dir"
+        # Only a directory made here is filled and removed again (the run removed its own).
+        if ! mkdir "$dir" 2>/dev/null; then
+            echo "perf-fmi: $dir exists; its $fmu.so is left unnamed" >&2
+            continue
+        fi
         extracted+=("$dir")
         unzip -o -q "$root/target/fmu/$fmu.fmu" -d "$dir"
     fi

@@ -548,7 +548,7 @@ impl<M: FmuModel> Instance<M> {
     pub(crate) fn do_step(&mut self, current_time: f64, step_size: f64) -> fmi2Status {
         const F: &str = "fmi2DoStep";
         // Two comparisons (a NaN fails both); `is_finite` here compiled to an integer
-        // classification of the bits, about 20 instructions on every step.
+        // classification of the bits (with the body's own check: 11 instructions a step).
         if !(step_size > 0.0 && step_size < f64::INFINITY) {
             return self.fail(
                 fmi2Status::fmi2Error,

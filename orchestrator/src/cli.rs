@@ -375,10 +375,9 @@ pub struct BenchArgs {
     #[arg(long, default_value_t = 2)]
     pub threads: usize,
     /// Iterations of each speed-up run (0: skip the speed-up measurement). Default: as many
-    /// as the full run (300 when it is skipped), so that the speed-up is that of the default
-    /// optimisation: a short run weights the first iterations, whose batches of quick falls
-    /// lose more to the wait at the end of each synchronous iteration (60 x 20 read 1.86x where
-    /// 60 x 300 read 1.92x and 1.93x on 2026-12-17).
+    /// as the full run (300 when it is skipped), so that the speed-up measured is that of the
+    /// optimisation itself; a short run weights the first iterations, whose batches are mostly
+    /// falls of a few milliseconds.
     #[arg(long)]
     pub speedup_iterations: Option<usize>,
     /// Positions per thread of the parallel-ceiling measurement, made before the speed-up
@@ -447,7 +446,7 @@ pub struct BenchReport {
     pub seed: u64,
     pub cores: usize,
     pub full: Option<BenchRun>,
-    /// Peak resident memory (MiB) after the full run (the speed-up runs are smaller).
+    /// Peak resident memory (MiB), read after the full run and before the speed-up runs.
     pub peak_resident_mib: Option<f64>,
     /// The full run's best gait.
     pub best: Option<BestSummary>,

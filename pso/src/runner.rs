@@ -400,18 +400,23 @@ impl<'a, O: Objective> Pso<'a, O> {
                 writer.append(&told.record)?;
             }
             self.history.push(told.record.clone());
-            if let (Some(recorder), true) = (recorder.as_deref_mut(), told.improved) {
-                if let Some(best) = self.swarm.best() {
-                    let parameters = self.parameters.as_ref().map(|hook| hook(&best.position));
-                    let record = BestRecord::new(best, metric_names, parameters);
-                    recorder.submit(Record::Best(Box::new(record)))?;
-                }
-            }
             let iteration = self.swarm.iteration();
             since_checkpoint += 1;
-            if since_checkpoint >= self.checkpoint_every || self.swarm.is_finished() {
-                self.record_checkpoint(recorder.as_deref_mut())?;
-                since_checkpoint = 0;
+            if let Some(recorder) = recorder.as_deref_mut() {
+                let mut record = Record::default();
+                if told.improved {
+                    if let Some(best) = self.swarm.best() {
+                        let parameters = self.parameters.as_ref().map(|hook| hook(&best.position));
+                        record.best = Some(Box::new(BestRecord::new(best, metric_names, parameters)));
+                    }
+                }
+                if since_checkpoint >= self.checkpoint_every || self.swarm.is_finished() {
+                    record.checkpoint = Some(self.checkpoint());
+                    since_checkpoint = 0;
+                }
+                if record.best.is_some() || record.checkpoint.is_some() {
+                    recorder.submit(record)?;
+                }
             }
             timing.recording += t.elapsed();
 
@@ -434,18 +439,26 @@ impl<'a, O: Objective> Pso<'a, O> {
         }
     }
 
-    /// Hands the present state to the writer thread (a copy: the swarm moves on meanwhile).
+    /// Hands the present state to the writer thread.
     fn record_checkpoint(&self, recorder: Option<&mut Recorder<'_>>) -> Result<()> {
         let Some(recorder) = recorder else {
             return Ok(());
         };
-        recorder.submit(Record::Checkpoint(Box::new(Checkpoint {
+        recorder.submit(Record {
+            best: None,
+            checkpoint: Some(self.checkpoint()),
+        })
+    }
+
+    /// The present state as a checkpoint (a copy: the swarm moves on while it is written).
+    fn checkpoint(&self) -> Box<Checkpoint> {
+        Box::new(Checkpoint {
             format_version: FORMAT_VERSION,
             config: self.swarm.config().clone(),
             problem: self.swarm.problem().clone(),
             state: self.swarm.state(),
             history: self.history.clone(),
-        })))
+        })
     }
 
     /// Writes the present state at once (before the run's threads start).

@@ -3,6 +3,7 @@
 use std::fs;
 use std::path::Path;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::time::{Duration, Instant};
 
 use pso::testfns::{TestFunction, TestObjective};
 use pso::{
@@ -380,11 +381,28 @@ fn a_checkpoint_that_cannot_be_written_stops_the_run_with_its_error() {
         .unwrap()
         .on_progress(|progress| {
             if progress.iteration == 2 {
-                // A directory where the next checkpoint's temporary file goes. The writer may
-                // still be writing this iteration's checkpoint through that name: wait for
-                // the name to be free.
-                while fs::create_dir(&blocker).is_err() {
-                    std::thread::sleep(std::time::Duration::from_millis(1));
+                // Once iteration 1's checkpoint is on disk, a directory where the next
+                // checkpoint's temporary file goes. The writer may be writing iteration 2's
+                // through that name: wait for the name to be free.
+                let deadline = Instant::now() + Duration::from_secs(20);
+                let on_disk = || {
+                    let text = fs::read_to_string(dir.join(RunDir::CHECKPOINT)).ok()?;
+                    let value: serde_json::Value = serde_json::from_str(&text).ok()?;
+                    value["state"]["iteration"].as_u64()
+                };
+                while on_disk().is_none_or(|iteration| iteration < 1) {
+                    assert!(Instant::now() < deadline, "iteration 1's checkpoint never came");
+                    std::thread::sleep(Duration::from_millis(1));
+                }
+                loop {
+                    match fs::create_dir(&blocker) {
+                        Ok(()) => break,
+                        Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
+                            assert!(Instant::now() < deadline, "{} stayed taken", blocker.display());
+                            std::thread::sleep(Duration::from_millis(1));
+                        }
+                        Err(e) => panic!("creating {}: {e}", blocker.display()),
+                    }
                 }
             }
         })
