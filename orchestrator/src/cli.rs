@@ -380,6 +380,12 @@ pub struct BenchArgs {
     /// falls of a few milliseconds.
     #[arg(long)]
     pub speedup_iterations: Option<usize>,
+    /// Iterations of the interleaved speed-up measurement, made last (0: skip it; default: as
+    /// many as the full run, 300 when it is skipped): one swarm whose every batch is evaluated
+    /// on 1 thread and then on `--threads`, so that the machine's drift, which spreads whole
+    /// runs timed minutes apart by ±5 %, hits both timings of each batch alike.
+    #[arg(long)]
+    pub interleaved_iterations: Option<usize>,
     /// Positions per thread of the parallel-ceiling measurement, made before the speed-up
     /// runs (0: skip it). A random position is a gait that falls almost at once (a few ms
     /// of computing), so a few hundred are needed for seconds of work.
@@ -452,6 +458,8 @@ pub struct BenchReport {
     pub best: Option<BestSummary>,
     /// 1 thread, then `threads` threads, same seed and sizes.
     pub speedup_runs: Vec<BenchRun>,
+    /// Every batch of one run timed on 1 thread and then on `threads` (`--interleaved-iterations`).
+    pub interleaved: Option<InterleavedRun>,
     pub speedup: Option<f64>,
     /// The speed-up of each 1-thread / many-thread pair of runs: their spread shows how much
     /// the machine's speed drifted.
@@ -466,6 +474,26 @@ pub struct BenchReport {
     /// optimiser achieves; what is missing is lost to the synchronous iterations (idle
     /// cores at the end of each batch, the serial swarm update), not to the hardware.
     pub speedup_efficiency: Option<f64>,
+}
+
+/// The interleaved speed-up measurement of `bench-optimize` ([`pso::interleaved_speedup`]).
+#[derive(Debug, serde::Serialize)]
+pub struct InterleavedRun {
+    pub particles: usize,
+    pub iterations: usize,
+    pub threads: usize,
+    /// Summed wall time of the batches on 1 thread (s).
+    pub one_thread_s: f64,
+    /// Summed wall time of the same batches on `threads` threads (s).
+    pub many_threads_s: f64,
+    pub speedup: f64,
+    /// Of the workers' time on `threads` threads, the share spent evaluating (the rest they
+    /// waited at the end of batches).
+    pub utilisation: f64,
+    /// The evaluations' summed time on `threads` threads against on 1: how much each one was
+    /// slowed by the other cores being busy (the machine's part).
+    pub slowdown: f64,
+    pub best_fitness: Option<f64>,
 }
 
 /// Default of `--ceiling-positions`.
@@ -710,6 +738,7 @@ pub fn run_bench(args: BenchArgs) -> Result<(), Error> {
         peak_resident_mib: None,
         best: None,
         speedup_runs: Vec::new(),
+        interleaved: None,
         speedup: None,
         speedup_per_repeat: Vec::new(),
         evaluation_speedup: None,
@@ -737,11 +766,8 @@ pub fn run_bench(args: BenchArgs) -> Result<(), Error> {
         report.parallel_ceiling =
             Some(measure_parallel_ceiling(&objective, &positions, args.threads, args.repeats as usize)?);
     }
-    let speedup_iterations = args.speedup_iterations.unwrap_or(if args.iterations > 0 {
-        args.iterations
-    } else {
-        DEFAULT_ITERATIONS
-    });
+    let full_length = if args.iterations > 0 { args.iterations } else { DEFAULT_ITERATIONS };
+    let speedup_iterations = args.speedup_iterations.unwrap_or(full_length);
     if speedup_iterations > 0 {
         let mut histories = Vec::new();
         for repeat in 1..=args.repeats {
@@ -795,6 +821,38 @@ pub fn run_bench(args: BenchArgs) -> Result<(), Error> {
             );
             report.speedup_efficiency = Some(efficiency);
         }
+    }
+    let interleaved_iterations = args.interleaved_iterations.unwrap_or(full_length);
+    if interleaved_iterations > 0 && args.threads > 1 {
+        let config = pso::PsoConfig::new(args.particles, interleaved_iterations, args.seed).with_variant(variant.clone());
+        let measured = pso::interleaved_speedup(&objective, config, args.threads, Some(&STOP)).map_err(pso_error)?;
+        if measured.iterations < interleaved_iterations {
+            println!("interleaved measurement stopped after {} of {interleaved_iterations} iterations", measured.iterations);
+        }
+        let run = InterleavedRun {
+            particles: args.particles,
+            iterations: measured.iterations,
+            threads: measured.threads,
+            one_thread_s: measured.one_thread.as_secs_f64(),
+            many_threads_s: measured.many_threads.as_secs_f64(),
+            speedup: measured.speedup(),
+            utilisation: measured.utilisation(),
+            slowdown: measured.slowdown(),
+            best_fitness: measured.best_fitness,
+        };
+        println!(
+            "interleaved: {} particles x {} iterations, every batch on 1 then {} threads: {:.2} s against {:.2} s, speed-up {:.2}x (workers evaluating {:.1} % of their time; each evaluation {:.1} % slower than alone); best fitness {}",
+            run.particles,
+            run.iterations,
+            run.threads,
+            run.one_thread_s,
+            run.many_threads_s,
+            run.speedup,
+            100.0 * run.utilisation,
+            100.0 * (run.slowdown - 1.0),
+            run.best_fitness.map_or("none".into(), |f| format!("{f:.6}"))
+        );
+        report.interleaved = Some(run);
     }
     let path = out_dir.join("bench.json");
     let text = serde_json::to_string_pretty(&report).map_err(|e| Error::Optimize(e.to_string()))?;

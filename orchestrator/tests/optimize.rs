@@ -79,9 +79,9 @@ fn the_swarm_coordinates_are_recorded_in_the_run_and_change_the_moves() {
     assert_ne!(a.lines().nth(2), b.lines().nth(2), "iteration 2 must move differently");
 }
 
-/// `bench-optimize` end to end on a tiny swarm: the full run, the parallel ceiling and the
-/// speed-up pair, whose runs are as long as the full run unless told otherwise and give the
-/// same history on 1 and on 2 threads.
+/// `bench-optimize` end to end on a tiny swarm: the full run, the parallel ceiling, the
+/// speed-up pair and the interleaved measurement, all as long as the full run unless told
+/// otherwise, giving the same history (and best) on 1 and on 2 threads.
 #[test]
 fn bench_optimize_times_a_full_run_and_a_speed_up_pair_of_the_same_length() {
     let dir = tempfile::tempdir().expect("tempdir");
@@ -101,4 +101,8 @@ fn bench_optimize_times_a_full_run_and_a_speed_up_pair_of_the_same_length() {
     assert_eq!(report["speedup_runs_identical"], true, "{text}");
     assert!(report["speedup"].as_f64().is_some_and(|s| s > 0.0), "{text}");
     assert!(report["parallel_ceiling"]["ceiling"].as_f64().is_some_and(|c| c > 0.0), "{text}");
+    // The interleaved measurement runs the same swarm: the same best as the full run.
+    assert_eq!(report["interleaved"]["iterations"], 3, "{text}");
+    assert_eq!(report["interleaved"]["best_fitness"], report["full"]["best_fitness"], "{text}");
+    assert!(report["interleaved"]["speedup"].as_f64().is_some_and(|s| s > 0.0), "{text}");
 }

@@ -76,6 +76,9 @@ type StartReport = std::result::Result<(), PsoError>;
 pub(crate) struct Evaluator<'a, O: Objective> {
     mode: Mode<'a, O>,
     stop: Option<&'a AtomicBool>,
+    /// Summed wall time of the evaluations themselves, over all workers and batches (the
+    /// batches' wall time times the thread count, less this, is the time workers waited).
+    pub(crate) busy: Duration,
     /// The objective's worst fitness, the incumbent of a particle given none.
     worst: f64,
 }
@@ -110,6 +113,7 @@ impl<'a, O: Objective> Evaluator<'a, O> {
             return Ok(Evaluator {
                 mode: Mode::Inline { objective, worker },
                 stop,
+                busy: Duration::ZERO,
                 worst: objective.goal().worst(),
             });
         }
@@ -149,6 +153,7 @@ impl<'a, O: Objective> Evaluator<'a, O> {
                 last_cost: Vec::new(),
             },
             stop,
+            busy: Duration::ZERO,
             worst: objective.goal().worst(),
         })
     }
@@ -167,6 +172,7 @@ impl<'a, O: Objective> Evaluator<'a, O> {
         let incumbent = |particle: usize| incumbents.get(particle).copied().unwrap_or(worst);
         let stop_requested = self.stop_requested();
         let stop = self.stop;
+        let busy = &mut self.busy;
         match &mut self.mode {
             Mode::Inline { objective, worker } => {
                 if stop_requested {
@@ -177,11 +183,13 @@ impl<'a, O: Objective> Evaluator<'a, O> {
                     if stop.is_some_and(|s| s.load(Ordering::Relaxed)) {
                         return Ok(BatchOutcome::Stopped);
                     }
+                    let started = Instant::now();
                     let e = catch_unwind(AssertUnwindSafe(|| objective.evaluate_against(worker, x, incumbent(particle))))
                         .map_err(|payload| PsoError::EvaluationPanicked {
                             particle,
                             message: panic_message(payload.as_ref()),
                         })?;
+                    *busy += started.elapsed();
                     out.push(e);
                 }
                 Ok(BatchOutcome::Done(out))
@@ -223,6 +231,7 @@ impl<'a, O: Objective> Evaluator<'a, O> {
                             Ok(e) => {
                                 let particle = reply.particle;
                                 last_cost[particle] = reply.elapsed;
+                                *busy += reply.elapsed;
                                 if results[particle].replace(e).is_none() {
                                     remaining -= 1;
                                 }

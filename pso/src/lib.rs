@@ -68,6 +68,7 @@ mod recorder;
 mod rng;
 mod run_dir;
 mod runner;
+mod speedup;
 mod swarm;
 pub mod testfns;
 
@@ -80,4 +81,5 @@ pub use run_dir::{
     HISTORY_FIXED_COLUMNS,
 };
 pub use runner::{Progress, Pso, RunOutcome, RunStatus, RunTiming};
+pub use speedup::{interleaved_speedup, InterleavedSpeedup};
 pub use swarm::{GlobalBest, IterationRecord, ParticleState, Swarm, SwarmState, Told};

@@ -191,3 +191,47 @@ fn worker_creation_failure_and_panics_are_errors_not_hangs() {
         }
     }
 }
+
+/// The interleaved speed-up measurement runs the ordinary swarm: its best is the best of an
+/// ordinary run with the same seed, its iterations all done, its times positive.
+#[test]
+fn interleaved_speedup_runs_the_same_swarm_as_an_ordinary_run() {
+    let objective = shuffled();
+    let config = PsoConfig::new(12, 8, 5);
+    let ordinary = Pso::new(&objective, config.clone()).unwrap().threads(2).run().unwrap();
+    let measured = pso::interleaved_speedup(&objective, config, 2, None).unwrap();
+    assert_eq!(measured.iterations, 8);
+    assert_eq!(measured.threads, 2);
+    assert_eq!(measured.best_fitness.map(f64::to_bits), ordinary.best().map(|b| b.fitness.to_bits()));
+    assert!(measured.one_thread > Duration::ZERO && measured.many_threads > Duration::ZERO);
+    assert!(measured.speedup().is_finite() && measured.speedup() > 0.0);
+    // The workers' evaluating time fits in their wall time.
+    assert!(measured.many_threads_busy > Duration::ZERO);
+    assert!(measured.utilisation() > 0.0 && measured.utilisation() <= 1.0, "{measured:?}");
+    assert!(measured.slowdown() > 0.0, "{measured:?}");
+}
+
+/// Scores that depend on the worker (here: on how many evaluations it has made) differ
+/// between the 1-thread and the many-thread evaluation of a batch: an error, not a number.
+struct WorkerDependent;
+
+impl Objective for WorkerDependent {
+    type Worker = Cell<u64>;
+    type Error = std::convert::Infallible;
+    fn bounds(&self) -> Vec<(f64, f64)> {
+        vec![(-1.0, 1.0); 2]
+    }
+    fn new_worker(&self) -> Result<Cell<u64>, Self::Error> {
+        Ok(Cell::new(0))
+    }
+    fn evaluate(&self, worker: &mut Cell<u64>, x: &[f64]) -> Evaluation {
+        worker.set(worker.get() + 1);
+        Evaluation::new(x[0] * x[0] + worker.get() as f64, Vec::new())
+    }
+}
+
+#[test]
+fn interleaved_speedup_refuses_a_non_deterministic_objective() {
+    let error = pso::interleaved_speedup(&WorkerDependent, PsoConfig::new(6, 3, 1), 2, None).unwrap_err();
+    assert!(error.to_string().contains("not deterministic"), "{error}");
+}
