@@ -383,7 +383,7 @@ pub struct BenchArgs {
     /// Iterations of the interleaved speed-up measurement, made last (0: skip it; default: as
     /// many as the full run, 300 when it is skipped): one swarm whose every batch is evaluated
     /// on 1 thread and then on `--threads`, so that the machine's drift, which spreads whole
-    /// runs timed minutes apart by ±5 %, hits both timings of each batch alike.
+    /// runs timed minutes apart by several percent, hits both timings of each batch alike.
     #[arg(long)]
     pub interleaved_iterations: Option<usize>,
     /// Positions per thread of the parallel-ceiling measurement, made before the speed-up
