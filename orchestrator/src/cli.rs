@@ -639,6 +639,11 @@ fn ceiling_round(
     Ok((one_thread, parallel))
 }
 
+/// The swarm of the benchmark's runs: `--particles`, `--seed`, the chosen update rule.
+fn bench_config(args: &BenchArgs, variant: &pso::Variant, iterations: usize) -> pso::PsoConfig {
+    pso::PsoConfig::new(args.particles, iterations, args.seed).with_variant(variant.clone())
+}
+
 fn timed_run(
     objective: &crate::optimize::WalkingObjective,
     args: &BenchArgs,
@@ -647,7 +652,7 @@ fn timed_run(
     threads: usize,
     dir: &std::path::Path,
 ) -> Result<(BenchRun, pso::RunOutcome), Error> {
-    let config = pso::PsoConfig::new(args.particles, iterations, args.seed).with_variant(variant.clone());
+    let config = bench_config(args, variant, iterations);
     let info = serde_json::to_value(&objective.settings).map_err(|e| Error::Optimize(e.to_string()))?;
     let run_dir = pso::RunDir::create(dir).map_err(pso_error)?;
     let load_before = load_average();
@@ -824,7 +829,7 @@ pub fn run_bench(args: BenchArgs) -> Result<(), Error> {
     }
     let interleaved_iterations = args.interleaved_iterations.unwrap_or(full_length);
     if interleaved_iterations > 0 && args.threads > 1 {
-        let config = pso::PsoConfig::new(args.particles, interleaved_iterations, args.seed).with_variant(variant.clone());
+        let config = bench_config(&args, &variant, interleaved_iterations);
         let measured = pso::interleaved_speedup(&objective, config, args.threads, Some(&STOP)).map_err(pso_error)?;
         if measured.iterations < interleaved_iterations {
             println!("interleaved measurement stopped after {} of {interleaved_iterations} iterations", measured.iterations);

@@ -14,6 +14,7 @@ use std::sync::mpsc::{self, SyncSender};
 use std::thread::{Scope, ScopedJoinHandle};
 
 use crate::error::{PsoError, Result};
+use crate::evaluator::panic_message;
 use crate::run_dir::{BestRecord, Checkpoint, RunDir};
 
 /// What one iteration leaves for the run directory: `best.json` is written before
@@ -44,7 +45,7 @@ impl<'scope> Recorder<'scope> {
                     target.write_best(&best)?;
                 }
                 if let Some(checkpoint) = record.checkpoint {
-                    target.write_checkpoint(&*checkpoint)?;
+                    target.write_checkpoint(&checkpoint)?;
                 }
             }
             Ok(())
@@ -77,11 +78,7 @@ impl<'scope> Recorder<'scope> {
         match self.writer.take() {
             None => Ok(()),
             Some(writer) => writer.join().unwrap_or_else(|payload| {
-                let message = payload
-                    .downcast_ref::<&str>()
-                    .map(|s| s.to_string())
-                    .or_else(|| payload.downcast_ref::<String>().cloned())
-                    .unwrap_or_else(|| "non-string panic payload".into());
+                let message = panic_message(payload.as_ref());
                 Err(self.stopped(&format!("the writer thread panicked: {message}")))
             }),
         }

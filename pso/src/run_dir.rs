@@ -12,9 +12,10 @@
 //! file, flushed to disk (`fsync`), renamed over the old file and the directory
 //! is synced, so a crash leaves either the old or the new version, never a
 //! torn one. During a run the checkpoints and best records are written by
-//! [`crate::recorder::Recorder`]'s thread, at most one iteration behind. `history.csv` is appended without syncing; on resume it is
-//! regenerated from the checkpoint's history, which makes it consistent with the
-//! state the run continues from.
+//! [`crate::recorder::Recorder`]'s thread, at most one iteration behind.
+//! `history.csv` is appended without syncing; on resume it is regenerated from
+//! the checkpoint's history, which makes it consistent with the state the run
+//! continues from.
 
 use std::fs::{self, File, OpenOptions};
 use std::io::{BufWriter, Write};
@@ -73,16 +74,6 @@ pub struct Checkpoint {
     pub state: SwarmState,
     /// One record per completed iteration.
     pub history: Vec<IterationRecord>,
-}
-
-/// Borrowing twin of [`Checkpoint`] used for writing without cloning the history.
-#[derive(Serialize)]
-pub(crate) struct CheckpointView<'a> {
-    pub format_version: u32,
-    pub config: &'a PsoConfig,
-    pub problem: &'a ProblemSignature,
-    pub state: &'a SwarmState,
-    pub history: &'a [IterationRecord],
 }
 
 /// Contents of `best.json`.
@@ -284,8 +275,7 @@ impl RunDir {
         })
     }
 
-    /// Writes a [`Checkpoint`] or its borrowing twin [`CheckpointView`].
-    pub(crate) fn write_checkpoint(&self, checkpoint: &impl Serialize) -> Result<()> {
+    pub(crate) fn write_checkpoint(&self, checkpoint: &Checkpoint) -> Result<()> {
         write_atomic(&self.file(Self::CHECKPOINT), |w| {
             serde_json::to_writer(w, checkpoint)
         })

@@ -9,7 +9,7 @@ use crate::evaluator::{BatchOutcome, Evaluator};
 use crate::objective::{Objective, ProblemSignature};
 use crate::recorder::{Record, Recorder};
 use crate::run_dir::{
-    BestRecord, Checkpoint, CheckpointView, HistoryWriter, RunConfig, RunDir, FORMAT_VERSION,
+    BestRecord, Checkpoint, HistoryWriter, RunConfig, RunDir, FORMAT_VERSION,
 };
 use crate::swarm::{GlobalBest, IterationRecord, Swarm};
 
@@ -466,13 +466,6 @@ impl<'a, O: Objective> Pso<'a, O> {
         let Some(output) = &self.output else {
             return Ok(());
         };
-        let state = self.swarm.state();
-        output.dir().write_checkpoint(&CheckpointView {
-            format_version: FORMAT_VERSION,
-            config: self.swarm.config(),
-            problem: self.swarm.problem(),
-            state: &state,
-            history: &self.history,
-        })
+        output.dir().write_checkpoint(&self.checkpoint())
     }
 }

@@ -92,7 +92,7 @@ pub fn interleaved_speedup<O: Objective>(
             let second = many.evaluate(&positions, &incumbents)?;
             measured.many_threads += t.elapsed();
             let (BatchOutcome::Done(first), BatchOutcome::Done(second)) = (first, second) else {
-                return Ok(());
+                break; // stopped
             };
             if let Some(particle) = (0..first.len()).find(|&p| !same(&first[p], &second[p])) {
                 return Err(PsoError::InvalidConfig(format!(
@@ -103,8 +103,8 @@ pub fn interleaved_speedup<O: Objective>(
             }
             swarm.tell(&first)?;
             measured.iterations += 1;
-            measured.many_threads_busy = many.busy;
         }
+        measured.many_threads_busy = many.busy;
         Ok(())
     })?;
     measured.best_fitness = swarm.best().map(|best| best.fitness);
