@@ -9,6 +9,7 @@ use crate::model_description::LOG_CATEGORIES;
 use crate::types::*;
 use crate::variables::{Access, Accessor, Causality, Initial, Variability, Variable};
 use crate::{FmuModel, ModelError};
+use crate::runs;
 
 /// The states of the FMI 2.0 Co-Simulation state machine (FMI 2.0 section 4.2.4) that this
 /// synchronous slave can reach, as bits so that each function's allowed states are one mask.
@@ -303,18 +304,11 @@ fn matched_run(vrs: &[fmi2ValueReference], i: usize, run: u32) -> usize {
     }
     let stretch = &vrs[i..i + limit];
     // The usual request covers the whole run, or ends inside it.
-    if is_consecutive(stretch) {
+    if runs::is_consecutive(stretch) {
         return limit;
     }
     let first = stretch[0];
     stretch.iter().enumerate().skip(1).position(|(k, &vr)| vr != first.wrapping_add(k as u32)).map_or(limit, |p| p + 1)
-}
-
-/// Whether `vrs` is `vrs[0]`, `vrs[0] + 1`, … (one comparison per value, no branch).
-#[inline(always)]
-fn is_consecutive(vrs: &[fmi2ValueReference]) -> bool {
-    let first = vrs.first().copied().unwrap_or(0);
-    vrs.iter().enumerate().fold(true, |ok, (k, &vr)| ok & (vr == first.wrapping_add(k as u32)))
 }
 
 /// What `fmi2Instantiate` hands out as `fmi2Component` (boxed; the address is stable).
@@ -721,8 +715,8 @@ impl<M: FmuModel> Instance<M> {
         // The usual request of a master names one run of consecutive references (e.g. six
         // joint torques): checked with one slot's checks and written as one block.
         if let Some(slot) = vrs.first().and_then(|&vr| reals.get(vr as usize)) {
-            if n >= 2 && slot.set_run as usize >= n && is_consecutive(vrs) {
-                let in_range = values.iter().fold(true, |ok, &value| ok & (value >= slot.lo) & (value <= slot.hi));
+            if n >= 2 && slot.set_run as usize >= n && runs::is_consecutive(vrs) {
+                let in_range = runs::all_in_range(values, slot.lo, slot.hi);
                 if !(in_range & (slot.settable & state != 0)) {
                     return self.refused_real(F, vrs, values);
                 }

@@ -30,6 +30,7 @@ pub mod instance;
 pub mod model_description;
 pub mod native;
 pub mod registry;
+mod runs;
 pub mod types;
 pub mod variables;
 
