@@ -541,9 +541,10 @@ impl<M: FmuModel> Instance<M> {
     #[inline]
     pub(crate) fn do_step(&mut self, current_time: f64, step_size: f64) -> fmi2Status {
         const F: &str = "fmi2DoStep";
-        // Two comparisons (a NaN fails both); `is_finite` here compiled to an integer
-        // classification of the bits (with the body's own check: 11 instructions a step).
-        if !(step_size > 0.0 && step_size < f64::INFINITY) {
+        // `h·0 = 0` exactly when h is finite (∞·0 and NaN·0 are NaN), and a NaN fails
+        // `> 0`: a multiply and two comparisons, where `is_finite` or `h < ∞` compiled to
+        // an integer classification of the bits (17 instructions).
+        if !((step_size > 0.0) & (step_size * 0.0 == 0.0)) {
             return self.fail(
                 fmi2Status::fmi2Error,
                 F,

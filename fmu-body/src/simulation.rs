@@ -235,8 +235,9 @@ impl Body {
     /// `solver.step` and, if `h` is not a multiple, one last shorter step. On failure the state
     /// before the call is kept.
     pub fn step(&mut self, h: f64) -> Result<(), StepError> {
-        // Two comparisons (a NaN fails both), cheaper than `is_finite` and `> 0`.
-        if !(h > 0.0 && h < f64::INFINITY) {
+        // `h·0 = 0` exactly when h is finite, and a NaN fails `> 0`: cheaper than
+        // `is_finite` or `h < ∞`, which compile to an integer classification of the bits.
+        if !((h > 0.0) & (h * 0.0 == 0.0)) {
             return Err(StepError::InvalidStepSize(h));
         }
         let saved = self.state;
