@@ -80,10 +80,12 @@ fn median(mut values: Vec<f64>) -> f64 {
     values[values.len() / 2]
 }
 
-/// Number of interleaved (in process, FMI) pairs in the summary.
-const PAIRS: usize = 40;
+/// Number of interleaved (in process, FMI) pairs in the summary: 200 take 0.4 s for the
+/// default parameters and 2 s for the walking gait, and make the median ratio repeatable to
+/// about a percent on this machine (40 pairs spread it over several).
+const PAIRS: usize = 200;
 
-/// The summary: the two paths timed in interleaved pairs, so that a change of the machine's
+/// The summary: the two paths timed in interleaved pairs, alternating which goes first, so that a change of the machine's
 /// speed (this one is a shared virtual machine whose speed drifts by tens of percent within
 /// seconds) hits both alike. Reports the fastest and the median evaluation of each path, and
 /// the overhead as the median of the per-pair ratios.
@@ -106,9 +108,17 @@ fn summary() {
         match fmi.as_mut() {
             Some(fmi) => {
                 let (mut core_times, mut fmi_times) = (Vec::new(), Vec::new());
-                for _ in 0..PAIRS {
-                    core_times.push(time_one(&mut core, &params));
-                    fmi_times.push(time_one(fmi, &params));
+                // Which path goes first alternates from pair to pair, so that whatever the
+                // first or the second run of a pair gains or loses (caches and predictors
+                // warmed by the other path's code) falls on both paths alike.
+                for pair in 0..PAIRS {
+                    if pair % 2 == 0 {
+                        core_times.push(time_one(&mut core, &params));
+                        fmi_times.push(time_one(fmi, &params));
+                    } else {
+                        fmi_times.push(time_one(fmi, &params));
+                        core_times.push(time_one(&mut core, &params));
+                    }
                 }
                 report("in process ", &core_times);
                 report("through FMI", &fmi_times);

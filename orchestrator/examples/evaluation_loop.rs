@@ -1,8 +1,10 @@
 //! Profiling aid: the walking evaluation of `benches/walking.rs` run a fixed number of times,
 //! so that an instruction counter gives a repeatable cost per evaluation:
 //!
-//! `valgrind --tool=callgrind target/release/examples/evaluation_loop [in-process|fmi] [RUNS]`
+//! `valgrind --tool=callgrind target/release/examples/evaluation_loop [in-process|fmi] [PARAMETERS.json] [RUNS]`
 //!
+//! (the default parameters unless a controller parameter JSON is given, e.g.
+//! `orchestrator/gaits/eq10-seed1.json`, which walks the whole 10 s)
 //! (the `fmi` case needs `cargo xtask fmu` first). Compare two run counts and divide the
 //! difference to remove the set-up cost.
 
@@ -15,7 +17,14 @@ use orchestrator::{locate, monolithic};
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
     let path = args.next().unwrap_or_else(|| "in-process".into());
-    let runs: usize = args.next().map(|s| s.parse()).transpose()?.unwrap_or(10);
+    // RUNS and the JSON in either order (tools/instructions.sh appends RUNS last).
+    let (mut runs, mut parameters) = (10, None);
+    for arg in args {
+        match arg.parse::<usize>() {
+            Ok(n) => runs = n,
+            Err(_) => parameters = Some(arg),
+        }
+    }
     let mut evaluator = match path.as_str() {
         "in-process" => {
             let description = SystemDescription::default_walking(Path::new("unused"));
@@ -28,7 +37,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
         other => return Err(format!("unknown path {other:?}: use in-process or fmi").into()),
     };
-    let params = monolithic::default_controller_parameters();
+    let params = match parameters {
+        None => monolithic::default_controller_parameters(),
+        Some(path) => {
+            let text = std::fs::read_to_string(&path).map_err(|e| format!("{path}: {e}"))?;
+            let map: serde_json::Map<String, serde_json::Value> = serde_json::from_str(&text)?;
+            let mut params = Vec::new();
+            for name in monolithic::controller_parameter_names() {
+                let value = map.get(name.as_str()).and_then(|v| v.as_f64());
+                params.push(value.ok_or_else(|| format!("{path}: no number for {name}"))?);
+            }
+            params
+        }
+    };
     let mut simulated = 0.0;
     for _ in 0..runs {
         simulated += evaluator.evaluate(&params)?.metrics.time;
