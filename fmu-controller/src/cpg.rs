@@ -393,6 +393,21 @@ impl Cpg {
         )
     }
 
+    /// One leg's filtered signals `y`, the curve values and the curve slopes now, one entry
+    /// per curve each: what [`Self::signal_and_rate_at`] reads, as slices for a caller that
+    /// reads many curves (the controller's set-points).
+    #[inline]
+    pub fn leg_now(&self, leg: Leg) -> (&[f64], &[f64], &[f64]) {
+        let now = &self.curves_now[leg.index()];
+        (&self.signals[leg.index()], &now.value, &now.slope)
+    }
+
+    /// Filter convergence factor c (1/s).
+    #[inline]
+    pub fn convergence(&self) -> f64 {
+        self.convergence
+    }
+
     /// Whether the phases, their rates and every filtered signal are finite. The curves are
     /// evaluated at the phases, so with finite phases they are finite too: this covers
     /// everything the references are computed from.

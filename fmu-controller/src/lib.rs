@@ -230,6 +230,9 @@ impl ControllerConfig {
 pub const RK4_STABLE_RATE_STEP: f64 = 2.0;
 
 /// Index of the curve of (`joint`, `curve`) inside the CPG.
+/// Curves each leg follows: reference angle, stiffness and damping of each joint.
+const CURVE_COUNT: usize = Joint::ALL.len() * 3;
+
 const fn curve_index(joint: Joint, curve: Curve) -> usize {
     joint.index() * 3 + curve.index()
 }
@@ -299,17 +302,22 @@ impl Controller {
     /// The present set-points of all six joints ([`JOINT_NAMES`] order), gains clamped at 0.
     pub fn references(&self) -> [JointReference; JOINT_COUNT] {
         let rates = self.cpg.phase_rates();
+        let c = self.cpg.convergence();
         let mut references = [JointReference::default(); JOINT_COUNT];
         for leg in Leg::ALL {
+            // The leg's curves as slices of one checked length, so that the reads below need
+            // no bounds check each (the same arithmetic as `Cpg::signal_and_rate_at`).
+            let (signals, values, slopes) = self.cpg.leg_now(leg);
+            let (signals, values, slopes) = (&signals[..CURVE_COUNT], &values[..CURVE_COUNT], &slopes[..CURVE_COUNT]);
+            let rate = rates[leg.index()];
             for joint in Joint::ALL {
                 let theta = curve_index(joint, Curve::ThetaRef);
-                let (theta_ref, theta_ref_rate) =
-                    self.cpg.signal_and_rate_at(leg, theta, rates[leg.index()]);
+                let y = signals[theta];
                 references[joint_slot(leg, joint)] = JointReference::new(
-                    theta_ref,
-                    theta_ref_rate,
-                    self.cpg.signal(leg, curve_index(joint, Curve::Stiffness)),
-                    self.cpg.signal(leg, curve_index(joint, Curve::Damping)),
+                    y,
+                    c * (values[theta] - y) + slopes[theta] * rate,
+                    signals[curve_index(joint, Curve::Stiffness)],
+                    signals[curve_index(joint, Curve::Damping)],
                 );
             }
         }
