@@ -42,8 +42,7 @@
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{PI, TAU};
 
-use crate::lanes::CurveLanes;
-use crate::pchip::{wrap_phase, PeriodicPchip};
+use crate::pchip::{wrap_phase, PeriodicPchip, WindowCoefficients};
 
 /// One of the two legs. `Left` is index 0, `Right` index 1 in every per-leg array.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -161,6 +160,152 @@ pub struct Cpg {
     lock_cotangent: f64,
     /// The decay factors of the last few step sizes, reused while the master keeps its step.
     decay: DecayCache,
+}
+
+/// Every curve evaluated at one leg's phase, one lane per curve, as a structure of arrays:
+/// the value and slope, the window the phase was found in, and a copy of that window's
+/// coefficients. The exact step then advances all curves of a leg in one loop without
+/// branches or lookups, which the compiler vectorises; a phase that left its window (when it
+/// crosses a knot, a few per cent of steps) sends that leg's step through the per-curve
+/// search instead. Both give the same numbers, bit for bit.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+struct CurveLanes {
+    /// Curve values.
+    value: Vec<f64>,
+    /// Phase derivatives of the curves.
+    slope: Vec<f64>,
+    /// The window of each curve the phase was found in (see
+    /// [`PeriodicPchip::value_and_derivative_near`]).
+    hint: Vec<usize>,
+    /// The coefficients of window `hint` of each curve ([`PeriodicPchip::window`]).
+    from: Vec<f64>,
+    end: Vec<f64>,
+    origin: Vec<f64>,
+    c0: Vec<f64>,
+    c1: Vec<f64>,
+    c2: Vec<f64>,
+    c3: Vec<f64>,
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+}
+
+impl CurveLanes {
+    fn new(n: usize) -> Self {
+        let zeros = vec![0.0; n];
+        CurveLanes {
+            value: zeros.clone(),
+            slope: zeros.clone(),
+            hint: vec![0; n],
+            from: zeros.clone(),
+            end: zeros.clone(),
+            origin: zeros.clone(),
+            c0: zeros.clone(),
+            c1: zeros.clone(),
+            c2: zeros.clone(),
+            c3: zeros.clone(),
+            lower: zeros.clone(),
+            upper: zeros,
+        }
+    }
+
+    /// Re-evaluates lane `c` (curve `curve`) at `phase`, starting from its last window, and
+    /// copies in the coefficients of the window it is found in.
+    fn update(&mut self, c: usize, curve: &PeriodicPchip, phase: f64) {
+        (self.value[c], self.slope[c]) = curve.value_and_derivative_near(phase, &mut self.hint[c]);
+        let w: WindowCoefficients = curve.window(self.hint[c]).unwrap_or_default();
+        self.from[c] = w.from;
+        self.end[c] = w.end;
+        self.origin[c] = w.origin;
+        self.c0[c] = w.value;
+        self.c1[c] = w.slope;
+        self.c2[c] = w.c2;
+        self.c3[c] = w.c3;
+        self.lower[c] = w.lower;
+        self.upper[c] = w.upper;
+    }
+
+    /// Whether `phase` lies in every lane's window.
+    #[inline(always)]
+    fn all_inside(&self, phase: f64) -> bool {
+        let n = self.from.len();
+        let (from, end) = (&self.from[..n], &self.end[..n]);
+        from.iter().zip(end).fold(true, |inside, (&f, &e)| inside & (f <= phase) & (phase < e))
+    }
+
+    /// The exact flow's update of every lane at a `phase` inside all windows: each curve at
+    /// `phase` as [`PeriodicPchip::value_and_derivative_near`] computes it (same operations,
+    /// same order; the clamp written as two selects), and each signal
+    /// `y ← curve(φ') + (y − curve(φ))·decay`.
+    fn advance_inside(&mut self, phase: f64, signals: &mut [f64], decay: f64) {
+        let n = self.value.len();
+        let l = self;
+        // The slices are handed to a function of their own, where the compiler knows they
+        // do not overlap (which it cannot know of the fields of one struct): that is what lets
+        // it vectorise the loop. The baseline path inlines it with that knowledge kept.
+        let (value, slope, signals) = (&mut l.value[..n], &mut l.slope[..n], &mut signals[..n]);
+        let (origin, c0, c1, c2) = (&l.origin[..n], &l.c0[..n], &l.c1[..n], &l.c2[..n]);
+        let (c3, lower, upper) = (&l.c3[..n], &l.lower[..n], &l.upper[..n]);
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2, checked just above.
+            unsafe { advance_lanes_avx2(phase, decay, value, slope, signals, origin, c0, c1, c2, c3, lower, upper) };
+            return;
+        }
+        advance_lanes(phase, decay, value, slope, signals, origin, c0, c1, c2, c3, lower, upper);
+    }
+}
+
+/// [`advance_lanes`] compiled with AVX2 (four lanes per instruction).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[allow(clippy::too_many_arguments)]
+fn advance_lanes_avx2(
+    phase: f64,
+    decay: f64,
+    value: &mut [f64],
+    slope: &mut [f64],
+    signals: &mut [f64],
+    origin: &[f64],
+    c0: &[f64],
+    c1: &[f64],
+    c2: &[f64],
+    c3: &[f64],
+    lower: &[f64],
+    upper: &[f64],
+) {
+    advance_lanes(phase, decay, value, slope, signals, origin, c0, c1, c2, c3, lower, upper);
+}
+
+/// The loop of [`CurveLanes::advance_inside`] over slices of one length.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn advance_lanes(
+    phase: f64,
+    decay: f64,
+    value: &mut [f64],
+    slope: &mut [f64],
+    signals: &mut [f64],
+    origin: &[f64],
+    c0: &[f64],
+    c1: &[f64],
+    c2: &[f64],
+    c3: &[f64],
+    lower: &[f64],
+    upper: &[f64],
+) {
+    let n = value.len();
+    let (slope, signals, origin, c0, c1) = (&mut slope[..n], &mut signals[..n], &origin[..n], &c0[..n], &c1[..n]);
+    let (c2, c3, lower, upper) = (&c2[..n], &c3[..n], &lower[..n], &upper[..n]);
+    for c in 0..n {
+        let t = phase - origin[c];
+        let raw = c0[c] + t * (c1[c] + t * (c2[c] + t * c3[c]));
+        let clamped = if raw < lower[c] { lower[c] } else { raw };
+        let clamped = if clamped > upper[c] { upper[c] } else { clamped };
+        let offset = signals[c] - value[c];
+        value[c] = clamped;
+        slope[c] = c1[c] + t * (2.0 * c2[c] + 3.0 * t * c3[c]);
+        signals[c] = clamped + offset * decay;
+    }
 }
 
 /// The two decay factors of one step size `dt` of the exact flow.
@@ -485,7 +630,9 @@ impl Cpg {
         ];
         for (leg, &phase) in new.iter().enumerate() {
             let (lanes, signals) = (&mut self.curves_now[leg], &mut self.signals[leg]);
-            if !lanes.advance_if_inside(phase, signals, decay.filter) {
+            if lanes.all_inside(phase) {
+                lanes.advance_inside(phase, signals, decay.filter);
+            } else {
                 for ((c, y), curve) in signals.iter_mut().enumerate().zip(&self.curves) {
                     let offset = *y - lanes.value[c];
                     lanes.update(c, curve, phase);
@@ -635,6 +782,39 @@ mod tests {
             }
         }
         assert!(vectorised > 10 * searched && searched > 50, "{vectorised} vectorised, {searched} searched");
+    }
+
+    /// The AVX2 and the baseline builds of the lane loop give the same bits (no FMA: the
+    /// same IEEE operations in the same order), over awkward lane counts and clamped values.
+    #[test]
+    fn lane_loop_is_the_same_on_every_instruction_set() {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+            let mut next = move || {
+                seed ^= seed << 13;
+                seed ^= seed >> 7;
+                seed ^= seed << 17;
+                (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+            };
+            for n in [1, 3, 4, 7, 9, 13] {
+                let mut inputs: Vec<Vec<f64>> = (0..7).map(|_| (0..n).map(|_| next()).collect()).collect();
+                // Narrow clamp ranges so that both selects are taken.
+                let (lower, upper): (Vec<f64>, Vec<f64>) = (0..n).map(|_| (-0.05, 0.05 + next().abs())).unzip();
+                inputs.push(lower);
+                inputs.push(upper);
+                let [origin, c0, c1, c2, c3, value0, signal0, lower, upper] = &inputs[..] else { unreachable!() };
+                let (mut v_a, mut s_a, mut y_a) = (value0.clone(), vec![0.0; n], signal0.clone());
+                let (mut v_b, mut s_b, mut y_b) = (value0.clone(), vec![0.0; n], signal0.clone());
+                // SAFETY: the CPU supports AVX2, checked above.
+                unsafe { advance_lanes_avx2(0.3, 0.97, &mut v_a, &mut s_a, &mut y_a, origin, c0, c1, c2, c3, lower, upper) };
+                advance_lanes(0.3, 0.97, &mut v_b, &mut s_b, &mut y_b, origin, c0, c1, c2, c3, lower, upper);
+                let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(&v_a), bits(&v_b), "values, n = {n}");
+                assert_eq!(bits(&s_a), bits(&s_b), "slopes, n = {n}");
+                assert_eq!(bits(&y_a), bits(&y_b), "signals, n = {n}");
+            }
+        }
     }
 
     #[test]

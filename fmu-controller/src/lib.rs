@@ -6,8 +6,7 @@
 //! * [`pchip`]: periodic monotone cubic Hermite curves of the gait phase (no overshoot, C1
 //!   across φ = 0), one per joint type and quantity: reference angle, stiffness, damping.
 //! * [`cpg`]: the two coupled leg oscillators (phase locking at π) and the first-order
-//!   filters (Eq. 6) that carry each curve to its joint, starting from the standing posture;
-//!   `lanes` (private) advances every curve of a leg in one pass (AVX2 where the CPU has it).
+//!   filters (Eq. 6) that carry each curve to its joint, starting from the standing posture.
 //! * [`impedance`]: the torque law τ = −[k(θ − θ_ref) + b(θ̇ − θ̇_ref)] with k, b ≥ 0.
 //! * [`params`]: the 72 optimised knot coordinates, their names, bounds, defaults and JSON form.
 //! * [`normative`]: Winter's normative gait, source of the default reference curves.
@@ -18,7 +17,6 @@
 
 pub mod cpg;
 pub mod impedance;
-mod lanes;
 pub mod normative;
 pub mod params;
 pub mod pchip;
