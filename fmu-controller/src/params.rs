@@ -262,7 +262,8 @@ fn check_value(index: usize, value: f64) -> Result<(), ParamError> {
             value,
         });
     }
-    let (min, max) = bounds()[index];
+    // This parameter's bounds alone: `bounds()[index]` built all 72 for every value checked.
+    let (min, max) = ParameterId::from_index(index).map_or((f64::NAN, f64::NAN), ParameterId::bounds);
     if !(min..=max).contains(&value) {
         return Err(ParamError::OutOfBounds {
             name: name(),
