@@ -671,7 +671,7 @@ impl<M: FmuModel> Instance<M> {
                 // inside M (built from their `Field` offsets, see `Layout::build`), so these
                 // `k` values are fields of `model`, which is borrowed for the read.
                 let block = unsafe { std::slice::from_raw_parts(base.add(slot.offset).cast::<f64>(), k) };
-                values[i..i + k].copy_from_slice(block);
+                runs::copy(&mut values[i..i + k], block);
             } else {
                 values[i] = *slot.place.get_mut(model);
             }
@@ -726,7 +726,7 @@ impl<M: FmuModel> Instance<M> {
                 // `offset + 8`, … inside M (see `Layout::build`), so these `n` values are
                 // fields of `model`, which is borrowed mutably for the write.
                 let block = unsafe { std::slice::from_raw_parts_mut(base.add(slot.offset).cast::<f64>(), n) };
-                block.copy_from_slice(values);
+                runs::copy(block, values);
                 self.layer.outputs_stale = true;
                 return fmi2Status::fmi2OK;
             }

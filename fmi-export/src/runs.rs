@@ -1,4 +1,4 @@
-//! The checks of the get/set hot path, for the short runs a master asks for at
+//! The checks and copies of the get/set hot path, for the short runs a master asks for at
 //! every communication step (6 torques, 12 joint states, 12 controller inputs).
 //!
 //! Each is a handful of values, so a loop's set-up and tail cost as much as its body; and
@@ -43,6 +43,24 @@ fn all_in_range_plain(values: &[f64], lo: f64, hi: f64) -> bool {
     values.iter().fold(true, |ok, &value| ok & (value >= lo) & (value <= hi))
 }
 
+/// `target.copy_from_slice(source)` for runs of up to 16 values as straight-line SSE2 loads
+/// and stores at fixed places (overlapping where the length is odd or not a multiple of the
+/// chunk), without the call into `memcpy`, whose size dispatch costs more than such a copy.
+/// (A copy loop would not do: the compiler turns it back into a `memcpy` call.) Longer runs,
+/// and other architectures, use `copy_from_slice`. Panics if the lengths differ.
+#[inline(always)]
+pub fn copy(target: &mut [f64], source: &[f64]) {
+    assert_eq!(target.len(), source.len(), "runs::copy: lengths differ");
+    #[cfg(target_arch = "x86_64")]
+    if (2..=16).contains(&source.len()) {
+        // SAFETY: equal lengths in 2..=16 (checked above); a `&mut` and a `&` slice do not
+        // overlap.
+        unsafe { sse2::copy(target, source) };
+        return;
+    }
+    target.copy_from_slice(source);
+}
+
 #[cfg(target_arch = "x86_64")]
 mod sse2 {
     use std::arch::x86_64::*;
@@ -73,6 +91,33 @@ mod sse2 {
                 all
             };
             _mm_movemask_epi8(_mm_cmpeq_epi32(wrong, _mm_setzero_si128())) == 0xffff
+        }
+    }
+
+    /// # Safety
+    /// `target.len() == source.len()`, in `2..=16`; the two do not overlap.
+    #[inline(always)]
+    pub unsafe fn copy(target: &mut [f64], source: &[f64]) {
+        let n = source.len();
+        debug_assert!((2..=16).contains(&n) && target.len() == n);
+        let (to, from) = (target.as_mut_ptr(), source.as_ptr());
+        unsafe {
+            // The pairs at `at`, all loaded before any is stored.
+            macro_rules! pairs {
+                ($($at:expr),*) => {{
+                    let loaded = [$(_mm_loadu_pd(from.add($at))),*];
+                    for (k, pair) in [$($at),*].into_iter().zip(loaded) {
+                        _mm_storeu_pd(to.add(k), pair);
+                    }
+                }};
+            }
+            if n <= 4 {
+                pairs!(0, n - 2)
+            } else if n <= 8 {
+                pairs!(0, 2, n - 4, n - 2)
+            } else {
+                pairs!(0, 2, 4, 6, n - 8, n - 6, n - 4, n - 2)
+            }
         }
     }
 
@@ -134,6 +179,10 @@ mod tests {
             }
             let values: Vec<f64> = (0..n).map(|k| k as f64 - 3.0).collect();
             assert!(all_in_range(&values, -3.0, 40.0), "n = {n}");
+            let mut copied = vec![f64::NAN; n + 2];
+            copy(&mut copied[1..n + 1], &values);
+            assert_eq!(copied[1..n + 1], values[..], "n = {n}");
+            assert!(copied[0].is_nan() && copied[n + 1].is_nan(), "n = {n}: wrote outside the target");
             for bad in 0..n {
                 for wrong in [f64::NAN, -3.5, 40.5, f64::INFINITY, f64::NEG_INFINITY] {
                     let mut broken = values.clone();
