@@ -1,17 +1,22 @@
 //! Speed of the walking evaluation (10 s at h = 1 ms; the default controller parameters, which
-//! fall after 2.16 s, and the gait of `gaits/eq10-seed1.json`, which walks 10 s), through
-//! the FMUs and in process (the cores called directly through the same master, exchange
-//! plan, stop rules and scoring). Their ratio is the FMI overhead.
+//! fall after 2.16 s, and the gait of `gaits/eq10-seed1.json`, which walks 10 s), three ways:
+//! through the FMUs; in process (the cores behind the same master, exchange plan, stop rules
+//! and scoring, addressed by value reference); and direct (`orchestrator::direct`: the cores
+//! called with arrays, no interface at all; bit-identical runs). FMI against in process is the
+//! FMI layer's overhead; FMI against direct also counts the in-process adapters, the strictest
+//! reading of "the two cores called directly".
 //!
 //! `cargo bench -p orchestrator` (the FMI case needs target/fmu/*.fmu; it is skipped with a
 //! note otherwise). After criterion's report, a summary prints the real-time factors
-//! (simulated time / wall time, one core) and the overhead.
+//! (simulated time / wall time, one core) and the overheads.
 
 use std::path::Path;
 use std::time::Instant;
 
 use criterion::{criterion_group, Criterion};
 
+use orchestrator::direct::DirectWalking;
+use orchestrator::scoring::FitnessKind;
 use orchestrator::system::{load_and_resolve, resolve, SystemDescription};
 use orchestrator::walking::WalkingEvaluator;
 use orchestrator::{locate, monolithic};
@@ -58,7 +63,9 @@ fn bench(c: &mut Criterion) {
     group.sample_size(20);
     let mut core = in_process_evaluator();
     let mut fmi = fmi_evaluator();
+    let direct = DirectWalking::new(FitnessKind::default()).expect("direct evaluator");
     for (label, params) in cases() {
+        group.bench_function(format!("{label}, direct"), |b| b.iter(|| direct.evaluate(&params).expect("run")));
         group.bench_function(format!("{label}, in process"), |b| b.iter(|| core.evaluate(&params).expect("run")));
         if let Some(fmi) = fmi.as_mut() {
             group.bench_function(format!("{label}, through FMI"), |b| b.iter(|| fmi.evaluate(&params).expect("run")));
@@ -67,11 +74,10 @@ fn bench(c: &mut Criterion) {
     group.finish();
 }
 
-/// Wall time (s) of one evaluation.
-fn time_one(evaluator: &mut WalkingEvaluator, params: &[f64]) -> f64 {
+/// Wall time (s) of `run`.
+fn timed(run: impl FnOnce()) -> f64 {
     let start = Instant::now();
-    let outcome = evaluator.evaluate(params).expect("run");
-    std::hint::black_box(outcome);
+    run();
     start.elapsed().as_secs_f64()
 }
 
@@ -80,21 +86,24 @@ fn median(mut values: Vec<f64>) -> f64 {
     values[values.len() / 2]
 }
 
-/// Number of interleaved (in process, FMI) pairs in the summary: 200 take 0.4 s for the
-/// default parameters and 2 s for the walking gait, and make the median ratio repeatable to
-/// about a percent on this machine (40 pairs spread it over several).
-const PAIRS: usize = 200;
+/// Number of interleaved rounds (one evaluation of each path) in the summary: 200 take about
+/// 0.6 s for the default parameters and 3 s for the walking gait, and make the median ratios
+/// repeatable to a percent or two on this machine (40 pairs spread them over several).
+const ROUNDS: usize = 200;
 
-/// The summary: the two paths timed in interleaved pairs, alternating which goes first, so that a change of the machine's
-/// speed (this one is a shared virtual machine whose speed drifts by tens of percent within
-/// seconds) hits both alike. Reports the fastest and the median evaluation of each path, and
-/// the overhead as the median of the per-pair ratios.
+/// The summary: the paths timed in interleaved rounds, rotating which goes first, so that a
+/// change of the machine's speed (this one is a shared virtual machine whose speed drifts by
+/// tens of percent within seconds) hits all alike, and so does whatever the first or a later
+/// run of a round gains or loses (caches and predictors warmed by another path's code).
+/// Reports the fastest and the median evaluation of each path, and each overhead as the
+/// median of the per-round ratios.
 fn summary() {
     let mut core = in_process_evaluator();
     let mut fmi = fmi_evaluator();
+    let direct = DirectWalking::new(FitnessKind::default()).expect("direct evaluator");
     for (label, params) in cases() {
         let simulated = core.evaluate(&params).expect("run").metrics.time;
-        println!("\nsummary ({PAIRS} interleaved pairs, one core): {label}, {simulated:.3} s of the 10 s run simulated");
+        println!("\nsummary ({ROUNDS} interleaved rounds, one core): {label}, {simulated:.3} s of the 10 s run simulated");
         let report = |path: &str, times: &[f64]| {
             let (best, typical) = (times.iter().copied().fold(f64::INFINITY, f64::min), median(times.to_vec()));
             println!(
@@ -105,36 +114,42 @@ fn summary() {
                 simulated / typical
             );
         };
-        match fmi.as_mut() {
-            Some(fmi) => {
-                let (mut core_times, mut fmi_times) = (Vec::new(), Vec::new());
-                // Which path goes first alternates from pair to pair, so that whatever the
-                // first or the second run of a pair gains or loses (caches and predictors
-                // warmed by the other path's code) falls on both paths alike.
-                for pair in 0..PAIRS {
-                    if pair % 2 == 0 {
-                        core_times.push(time_one(&mut core, &params));
-                        fmi_times.push(time_one(fmi, &params));
-                    } else {
-                        fmi_times.push(time_one(fmi, &params));
-                        core_times.push(time_one(&mut core, &params));
+        let overhead = |what: &str, slow: &[f64], fast: &[f64]| {
+            let ratios: Vec<f64> = slow.iter().zip(fast).map(|(s, f)| s / f).collect();
+            let fastest = |t: &[f64]| t.iter().copied().fold(f64::INFINITY, f64::min);
+            println!(
+                "  {what}: {:+.1} % (median of round ratios), {:+.1} % (fastest against fastest)",
+                (median(ratios) - 1.0) * 100.0,
+                (fastest(slow) / fastest(fast) - 1.0) * 100.0
+            );
+        };
+        let (mut direct_times, mut core_times, mut fmi_times) = (Vec::new(), Vec::new(), Vec::new());
+        for round in 0..ROUNDS {
+            for path in 0..3 {
+                match (round + path) % 3 {
+                    0 => direct_times.push(timed(|| {
+                        std::hint::black_box(direct.evaluate(&params).expect("run"));
+                    })),
+                    1 => core_times.push(timed(|| {
+                        std::hint::black_box(core.evaluate(&params).expect("run"));
+                    })),
+                    _ => {
+                        if let Some(fmi) = fmi.as_mut() {
+                            fmi_times.push(timed(|| {
+                                std::hint::black_box(fmi.evaluate(&params).expect("run"));
+                            }));
+                        }
                     }
                 }
-                report("in process ", &core_times);
-                report("through FMI", &fmi_times);
-                let ratios: Vec<f64> = fmi_times.iter().zip(&core_times).map(|(f, c)| f / c).collect();
-                let fastest_ratio = fmi_times.iter().copied().fold(f64::INFINITY, f64::min)
-                    / core_times.iter().copied().fold(f64::INFINITY, f64::min);
-                println!(
-                    "  FMI overhead: {:+.1} % (median of pair ratios), {:+.1} % (fastest against fastest)",
-                    (median(ratios) - 1.0) * 100.0,
-                    (fastest_ratio - 1.0) * 100.0
-                );
             }
-            None => {
-                let times: Vec<f64> = (0..PAIRS).map(|_| time_one(&mut core, &params)).collect();
-                report("in process ", &times);
-            }
+        }
+        report("direct     ", &direct_times);
+        report("in process ", &core_times);
+        overhead("in-process adapters over direct", &core_times, &direct_times);
+        if fmi.is_some() {
+            report("through FMI", &fmi_times);
+            overhead("FMI overhead over in process", &fmi_times, &core_times);
+            overhead("FMI overhead over direct", &fmi_times, &direct_times);
         }
     }
 }

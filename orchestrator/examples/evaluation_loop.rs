@@ -1,7 +1,7 @@
 //! Profiling aid: the walking evaluation of `benches/walking.rs` run a fixed number of times,
 //! so that an instruction counter gives a repeatable cost per evaluation:
 //!
-//! `valgrind --tool=callgrind target/release/examples/evaluation_loop [in-process|fmi] [PARAMETERS.json] [RUNS]`
+//! `valgrind --tool=callgrind target/release/examples/evaluation_loop [in-process|fmi|direct] [PARAMETERS.json] [RUNS]`
 //!
 //! (the default parameters unless a controller parameter JSON is given, e.g.
 //! `orchestrator/gaits/eq10-seed1.json`, which walks the whole 10 s)
@@ -25,6 +25,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             Err(_) => parameters = Some(arg),
         }
     }
+    if path == "direct" {
+        let direct = orchestrator::direct::DirectWalking::new(orchestrator::scoring::FitnessKind::default())?;
+        let params = parameters_from(parameters.as_deref())?;
+        let mut simulated = 0.0;
+        for _ in 0..runs {
+            simulated += direct.evaluate(&params)?.metrics.time;
+        }
+        println!("{path}: {runs} evaluations, {simulated:.3} s simulated");
+        return Ok(());
+    }
     let mut evaluator = match path.as_str() {
         "in-process" => {
             let description = SystemDescription::default_walking(Path::new("unused"));
@@ -37,23 +47,26 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
         other => return Err(format!("unknown path {other:?}: use in-process or fmi").into()),
     };
-    let params = match parameters {
-        None => monolithic::default_controller_parameters(),
-        Some(path) => {
-            let text = std::fs::read_to_string(&path).map_err(|e| format!("{path}: {e}"))?;
-            let map: serde_json::Map<String, serde_json::Value> = serde_json::from_str(&text)?;
-            let mut params = Vec::new();
-            for name in monolithic::controller_parameter_names() {
-                let value = map.get(name.as_str()).and_then(|v| v.as_f64());
-                params.push(value.ok_or_else(|| format!("{path}: no number for {name}"))?);
-            }
-            params
-        }
-    };
+    let params = parameters_from(parameters.as_deref())?;
     let mut simulated = 0.0;
     for _ in 0..runs {
         simulated += evaluator.evaluate(&params)?.metrics.time;
     }
     println!("{path}: {runs} evaluations, {simulated:.3} s simulated");
     Ok(())
+}
+
+/// The default controller parameters, or those of a parameter JSON (flat order).
+fn parameters_from(path: Option<&str>) -> Result<Vec<f64>, Box<dyn std::error::Error>> {
+    let Some(path) = path else {
+        return Ok(monolithic::default_controller_parameters());
+    };
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
+    let map: serde_json::Map<String, serde_json::Value> = serde_json::from_str(&text)?;
+    let mut params = Vec::new();
+    for name in monolithic::controller_parameter_names() {
+        let value = map.get(name.as_str()).and_then(|v| v.as_f64());
+        params.push(value.ok_or_else(|| format!("{path}: no number for {name}"))?);
+    }
+    Ok(params)
 }

@@ -6,7 +6,8 @@
 //!   their validation.
 //! * [`master`]: the lockstep master and its coupling scheme.
 //! * [`scoring`]: the stop rules and fitness functions of the walking evaluation.
-//! * [`walking`]: the walking evaluation the optimiser calls, over FMUs or in-process cores.
+//! * [`walking`]: the walking evaluation the optimiser calls, over FMUs or in-process cores;
+//!   [`direct`]: the same evaluation with the cores called directly (the benchmark's baseline).
 //! * [`record`]: CSV recording (fmpy-compatible).
 //! * [`gait`]: heel strikes, a steady gait cycle and its correlation with Winter's.
 //!
@@ -17,6 +18,7 @@
 #![allow(clippy::result_large_err)]
 
 pub mod cli;
+pub mod direct;
 pub mod error;
 pub mod fmu;
 pub mod gait;

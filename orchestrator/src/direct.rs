@@ -1,0 +1,118 @@
+//! The walking evaluation with the two cores called directly: no [`crate::slave::Slave`], no
+//! value references, no exchange buffers; the body's state and the controller's torques
+//! passed as arrays.
+//!
+//! It runs the default walking system's coupling scheme (SPEC 4.1), stop rules and score
+//! exactly as [`crate::walking::WalkingEvaluator`] does over the in-process cores, and gives
+//! the same metrics bit for bit (a test asserts it). It is the strictest baseline of the FMI
+//! overhead benchmark: what remains of a walking evaluation when every interface is gone,
+//! so that the in-process path's own adapters (table look-ups per value) are counted as
+//! overhead too.
+
+use fmu_body::{dof, Body, BodyModel, OutputGroup, Outputs, NQ};
+use fmu_controller::params::ControllerParams;
+use fmu_controller::{Controller, ControllerConfig};
+
+use crate::scoring::{Fitness, FitnessKind, MetricsAccumulator, RunMetrics, StopReason, StopRules, WalkingSample, MAX_RUN_TIME};
+
+/// The default walking system run directly: the body of
+/// [`crate::system::walking_body_start_values`] (standing, stops on) and the default
+/// controller with the optimised parameters set, 1 ms communication steps for 10 s.
+#[derive(Debug, Clone)]
+pub struct DirectWalking {
+    model: BodyModel,
+    q0: [f64; NQ],
+    qd0: [f64; NQ],
+    rules: StopRules,
+    fitness: Fitness,
+    step: f64,
+    stop_time: f64,
+}
+
+/// One direct run: its metrics, why it ended and its score.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DirectOutcome {
+    pub metrics: RunMetrics,
+    pub stop: StopReason,
+    pub fitness: f64,
+}
+
+impl DirectWalking {
+    /// The default walking system's body and experiment, scored with `fitness`.
+    pub fn new(fitness: FitnessKind) -> Result<Self, String> {
+        // The body FMU's defaults (the swing scenario's) with the walking start values on
+        // top, as the system file sets them on the FMU.
+        let swing = fmu_body::scenario::swing();
+        let standing = fmu_body::scenario::standing();
+        let mut params = swing.params;
+        params.trunk_fixed = standing.params.trunk_fixed;
+        params.stops.enabled = true;
+        params.ground_height = standing.params.ground_height;
+        let mut q0 = swing.q0;
+        q0[dof::PELVIS_Y] = standing.q0[dof::PELVIS_Y];
+        q0[dof::HIP_L..].copy_from_slice(&standing.q0[dof::HIP_L..]);
+        let model = BodyModel::new(params).map_err(|e| format!("body parameters: {e}"))?;
+        let passive = &params.passive;
+        let rules = StopRules::for_ranges([passive.hip, passive.knee, passive.ankle].map(|j| (j.theta_min, j.theta_max)));
+        Ok(DirectWalking {
+            model,
+            q0,
+            qd0: swing.qd0,
+            rules,
+            fitness: Fitness::for_runs_of(fitness, MAX_RUN_TIME),
+            step: 1e-3,
+            stop_time: MAX_RUN_TIME,
+        })
+    }
+
+    /// One run with the 72 controller parameters `values` (flat order).
+    pub fn evaluate(&self, values: &[f64]) -> Result<DirectOutcome, String> {
+        let params = ControllerParams::from_flat(values).map_err(|e| e.to_string())?;
+        let mut controller =
+            Controller::new(&ControllerConfig { params, ..ControllerConfig::default() }).map_err(|e| e.to_string())?;
+        let mut body = Body::new(self.model.clone(), 0.0, self.q0, self.qd0);
+        let mut outputs = Outputs::default();
+        let mut accumulator = MetricsAccumulator::new();
+        // The master's communication points (`Master::step_count`, `Master::time_at`).
+        let span = self.stop_time / self.step;
+        let steps = (span - 1e-9 * span.max(1.0)).ceil().max(1.0) as usize;
+        let time_at = |k: usize| if k >= steps { self.stop_time } else { k as f64 * self.step };
+        let mut stop = StopReason::Completed;
+        for k in 0..=steps {
+            let time = time_at(k);
+            // Exchange: the body's states (and com.y for the stop rules) to the controller,
+            // its torques (direct feedthrough) back to the body.
+            body.state_outputs(&mut outputs);
+            body.derived_outputs(OutputGroup::Motion, &mut outputs);
+            let torques = controller.torques(&outputs.angle, &outputs.velocity);
+            body.torque = torques;
+            let sample = WalkingSample {
+                time,
+                angles: outputs.angle,
+                velocities: outputs.velocity,
+                torques,
+                com_y: outputs.com[1],
+                pelvis_x: outputs.pelvis[0],
+            };
+            if let Some(reason) = self.rules.check(&sample) {
+                if !matches!(reason, StopReason::NonFinite { .. }) {
+                    accumulator.add(&sample);
+                }
+                stop = reason;
+                break;
+            }
+            accumulator.add(&sample);
+            if k == steps {
+                break;
+            }
+            let h = time_at(k + 1) - time;
+            if let Err(e) = body.step(h) {
+                stop = StopReason::SlaveFailed { message: format!("body: {e}") };
+                break;
+            }
+            controller.step(h);
+        }
+        let metrics = accumulator.metrics();
+        Ok(DirectOutcome { fitness: self.fitness.score(&metrics), metrics, stop })
+    }
+}
