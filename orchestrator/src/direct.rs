@@ -10,10 +10,21 @@
 //! overhead too.
 
 use fmu_body::{dof, Body, BodyModel, OutputGroup, Outputs, NQ};
-use fmu_controller::params::ControllerParams;
-use fmu_controller::{Controller, ControllerConfig};
+use fmu_controller::params::{ControllerParams, ParamError};
+use fmu_controller::{ConfigError, Controller, ControllerConfig};
 
 use crate::scoring::{Fitness, FitnessKind, MetricsAccumulator, RunMetrics, StopReason, StopRules, WalkingSample, MAX_RUN_TIME};
+
+/// Why a direct run could not be set up.
+#[derive(Debug, thiserror::Error)]
+pub enum DirectError {
+    #[error("body parameters: {0}")]
+    Body(#[from] fmu_body::ParamError),
+    #[error(transparent)]
+    Parameters(#[from] ParamError),
+    #[error(transparent)]
+    Controller(#[from] ConfigError),
+}
 
 /// The default walking system run directly: the body of
 /// [`crate::system::walking_body_start_values`] (standing, stops on) and the default
@@ -39,7 +50,7 @@ pub struct DirectOutcome {
 
 impl DirectWalking {
     /// The default walking system's body and experiment, scored with `fitness`.
-    pub fn new(fitness: FitnessKind) -> Result<Self, String> {
+    pub fn new(fitness: FitnessKind) -> Result<Self, DirectError> {
         // The body FMU's defaults (the swing scenario's) with the walking start values on
         // top, as the system file sets them on the FMU.
         let swing = fmu_body::scenario::swing();
@@ -51,7 +62,7 @@ impl DirectWalking {
         let mut q0 = swing.q0;
         q0[dof::PELVIS_Y] = standing.q0[dof::PELVIS_Y];
         q0[dof::HIP_L..].copy_from_slice(&standing.q0[dof::HIP_L..]);
-        let model = BodyModel::new(params).map_err(|e| format!("body parameters: {e}"))?;
+        let model = BodyModel::new(params)?;
         let passive = &params.passive;
         let rules = StopRules::for_ranges([passive.hip, passive.knee, passive.ankle].map(|j| (j.theta_min, j.theta_max)));
         Ok(DirectWalking {
@@ -66,10 +77,9 @@ impl DirectWalking {
     }
 
     /// One run with the 72 controller parameters `values` (flat order).
-    pub fn evaluate(&self, values: &[f64]) -> Result<DirectOutcome, String> {
-        let params = ControllerParams::from_flat(values).map_err(|e| e.to_string())?;
-        let mut controller =
-            Controller::new(&ControllerConfig { params, ..ControllerConfig::default() }).map_err(|e| e.to_string())?;
+    pub fn evaluate(&self, values: &[f64]) -> Result<DirectOutcome, DirectError> {
+        let params = ControllerParams::from_flat(values)?;
+        let mut controller = Controller::new(&ControllerConfig { params, ..ControllerConfig::default() })?;
         let mut body = Body::new(self.model.clone(), 0.0, self.q0, self.qd0);
         let mut outputs = Outputs::default();
         let mut accumulator = MetricsAccumulator::new();

@@ -43,7 +43,7 @@ fn direct_evaluation_refuses_bad_parameters_with_a_message() {
     let direct = DirectWalking::new(FitnessKind::default()).expect("direct evaluator");
     let mut values = monolithic::default_controller_parameters();
     values[3] = f64::NAN;
-    let error = direct.evaluate(&values).expect_err("a NaN parameter");
+    let error = direct.evaluate(&values).expect_err("a NaN parameter").to_string();
     assert!(error.contains("not finite"), "{error}");
     assert!(direct.evaluate(&values[..10]).is_err());
 }
