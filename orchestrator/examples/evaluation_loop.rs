@@ -10,6 +10,7 @@
 
 use std::path::Path;
 
+use fmu_controller::params::ControllerParams;
 use orchestrator::system::{load_and_resolve, resolve, SystemDescription};
 use orchestrator::walking::WalkingEvaluator;
 use orchestrator::{locate, monolithic};
@@ -62,11 +63,6 @@ fn parameters_from(path: Option<&str>) -> Result<Vec<f64>, Box<dyn std::error::E
         return Ok(monolithic::default_controller_parameters());
     };
     let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
-    let map: serde_json::Map<String, serde_json::Value> = serde_json::from_str(&text)?;
-    let mut params = Vec::new();
-    for name in monolithic::controller_parameter_names() {
-        let value = map.get(name.as_str()).and_then(|v| v.as_f64());
-        params.push(value.ok_or_else(|| format!("{path}: no number for {name}"))?);
-    }
+    let params = ControllerParams::from_json_str(&text).map_err(|e| format!("{path}: {e}"))?.as_flat().to_vec();
     Ok(params)
 }

@@ -9,15 +9,12 @@ use orchestrator::scoring::FitnessKind;
 use orchestrator::system::{resolve, SystemDescription};
 use orchestrator::walking::WalkingEvaluator;
 use orchestrator::monolithic;
+use fmu_controller::params::ControllerParams;
 
 /// The committed example gait's values in flat order: it walks the whole 10 s.
 fn example_gait() -> Vec<f64> {
     let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/gaits/eq10-seed1.json")).expect("gait");
-    let map: serde_json::Map<String, serde_json::Value> = serde_json::from_str(&text).expect("a JSON object");
-    monolithic::controller_parameter_names()
-        .iter()
-        .map(|name| map.get(name).and_then(|v| v.as_f64()).expect("every parameter"))
-        .collect()
+    ControllerParams::from_json_str(&text).expect("a parameter set").as_flat().to_vec()
 }
 
 #[test]
