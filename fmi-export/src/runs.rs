@@ -13,7 +13,7 @@
 /// Whether `vrs` is `vrs[0]`, `vrs[0] + 1`, … (wrapping; true for an empty slice).
 #[inline(always)]
 pub fn is_consecutive(vrs: &[u32]) -> bool {
-    #[cfg(target_arch = "x86_64")]
+    #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
     if vrs.len() >= 4 {
         // SAFETY: at least four elements, as the SSE2 version needs.
         return unsafe { sse2::is_consecutive(vrs) };
@@ -30,7 +30,7 @@ fn is_consecutive_plain(vrs: &[u32]) -> bool {
 /// Whether every value lies in `[lo, hi]` (a NaN does not; true for an empty slice).
 #[inline(always)]
 pub fn all_in_range(values: &[f64], lo: f64, hi: f64) -> bool {
-    #[cfg(target_arch = "x86_64")]
+    #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
     if values.len() >= 2 {
         // SAFETY: at least two elements, as the SSE2 version needs.
         return unsafe { sse2::all_in_range(values, lo, hi) };
@@ -51,7 +51,7 @@ fn all_in_range_plain(values: &[f64], lo: f64, hi: f64) -> bool {
 #[inline(always)]
 pub fn copy(target: &mut [f64], source: &[f64]) {
     assert_eq!(target.len(), source.len(), "runs::copy: lengths differ");
-    #[cfg(target_arch = "x86_64")]
+    #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
     if (2..=16).contains(&source.len()) {
         // SAFETY: equal lengths in 2..=16 (checked above); a `&mut` and a `&` slice do not
         // overlap.
@@ -61,7 +61,7 @@ pub fn copy(target: &mut [f64], source: &[f64]) {
     target.copy_from_slice(source);
 }
 
-#[cfg(target_arch = "x86_64")]
+#[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
 mod sse2 {
     use std::arch::x86_64::*;
 
@@ -177,8 +177,17 @@ mod tests {
                 assert_eq!(is_consecutive(&broken), is_consecutive_plain(&broken), "n = {n}, bad at {bad}");
                 assert!(!is_consecutive(&broken));
             }
+            if n > 4 {
+                let mut broken = wrapping.clone();
+                broken[n - 1] = broken[n - 1].wrapping_add(1);
+                assert!(!is_consecutive(&broken), "n = {n}, wrapping, broken at the end");
+            }
             let values: Vec<f64> = (0..n).map(|k| k as f64 - 3.0).collect();
             assert!(all_in_range(&values, -3.0, 40.0), "n = {n}");
+            // Both bounds are inside.
+            if n > 0 {
+                assert!(all_in_range(&values, -3.0, n as f64 - 4.0), "n = {n}, the last value at the upper bound");
+            }
             let mut copied = vec![f64::NAN; n + 2];
             copy(&mut copied[1..n + 1], &values);
             assert_eq!(copied[1..n + 1], values[..], "n = {n}");

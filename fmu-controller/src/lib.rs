@@ -227,10 +227,10 @@ impl ControllerConfig {
 /// Largest `rate × step` accepted for RK4 (its real-axis stability limit is about 2.785).
 pub const RK4_STABLE_RATE_STEP: f64 = 2.0;
 
-/// Index of the curve of (`joint`, `curve`) inside the CPG.
 /// Curves each leg follows: reference angle, stiffness and damping of each joint.
 const CURVE_COUNT: usize = Joint::ALL.len() * 3;
 
+/// Index of the curve of (`joint`, `curve`) inside the CPG.
 const fn curve_index(joint: Joint, curve: Curve) -> usize {
     joint.index() * 3 + curve.index()
 }

@@ -86,12 +86,18 @@ fn median(mut values: Vec<f64>) -> f64 {
     values[values.len() / 2]
 }
 
-/// Number of interleaved rounds (one evaluation of each path) in the summary: 200 take about
-/// 0.6 s for the default parameters and 3 s for the walking gait, and make the median ratios
-/// repeatable to a percent or two on this machine (40 pairs spread them over several).
-const ROUNDS: usize = 200;
+/// Number of interleaved rounds (one evaluation of each path) in the summary: a multiple of
+/// the six orders of [`ORDERS`]. 240 take about 0.7 s for the default parameters and 3.5 s
+/// for the walking gait, and make the median ratios repeatable within a process to a percent
+/// or so on this machine (40 pairs spread them over several).
+const ROUNDS: usize = 240;
 
-/// The summary: the paths timed in interleaved rounds, rotating which goes first, so that a
+/// Every order of the three paths (0 direct, 1 in process, 2 FMI), one per round in turn: each
+/// path runs first, second and third equally often, and before each other path as often as
+/// after it.
+const ORDERS: [[usize; 3]; 6] = [[0, 1, 2], [1, 2, 0], [2, 0, 1], [0, 2, 1], [2, 1, 0], [1, 0, 2]];
+
+/// The summary: the paths timed in interleaved rounds, in every order in turn, so that a
 /// change of the machine's speed (this one is a shared virtual machine whose speed drifts by
 /// tens of percent within seconds) hits all alike, and so does whatever the first or a later
 /// run of a round gains or loses (caches and predictors warmed by another path's code).
@@ -125,8 +131,8 @@ fn summary() {
         };
         let (mut direct_times, mut core_times, mut fmi_times) = (Vec::new(), Vec::new(), Vec::new());
         for round in 0..ROUNDS {
-            for path in 0..3 {
-                match (round + path) % 3 {
+            for path in ORDERS[round % ORDERS.len()] {
+                match path {
                     0 => direct_times.push(timed(|| {
                         std::hint::black_box(direct.evaluate(&params).expect("run"));
                     })),

@@ -46,7 +46,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let system = load_and_resolve(&SystemDescription::default_walking(&locate::default_fmu_dir()))?;
             WalkingEvaluator::from_fmus(&system, monolithic::controller_parameter_names())?
         }
-        other => return Err(format!("unknown path {other:?}: use in-process or fmi").into()),
+        other => return Err(format!("unknown path {other:?}: use in-process, fmi or direct").into()),
     };
     let params = parameters_from(parameters.as_deref())?;
     let mut simulated = 0.0;

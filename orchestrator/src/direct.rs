@@ -4,7 +4,9 @@
 //!
 //! It runs the default walking system's coupling scheme (SPEC 4.1), stop rules and score
 //! exactly as [`crate::walking::WalkingEvaluator`] does over the in-process cores, and gives
-//! the same metrics bit for bit (a test asserts it). It is the strictest baseline of the FMI
+//! the same metrics bit for bit (a test asserts it). (The FMI path agrees with both while the
+//! values stay finite and in range; a non-finite torque is refused by the FMU's
+//! `fmi2SetReal`, which ends that run as a slave failure instead of a non-finite sample.) It is the strictest baseline of the FMI
 //! overhead benchmark: what remains of a walking evaluation when every interface is gone,
 //! so that the in-process path's own adapters (table look-ups per value) are counted as
 //! overhead too.
@@ -13,6 +15,7 @@ use fmu_body::{dof, Body, BodyModel, OutputGroup, Outputs, NQ};
 use fmu_controller::params::{ControllerParams, ParamError};
 use fmu_controller::{ConfigError, Controller, ControllerConfig};
 
+use crate::error::SlaveError;
 use crate::scoring::{Fitness, FitnessKind, MetricsAccumulator, RunMetrics, StopReason, StopRules, WalkingSample, MAX_RUN_TIME};
 
 /// Why a direct run could not be set up.
@@ -117,7 +120,9 @@ impl DirectWalking {
             }
             let h = time_at(k + 1) - time;
             if let Err(e) = body.step(h) {
-                stop = StopReason::SlaveFailed { message: format!("body: {e}") };
+                // Worded as the master words a slave's failure (`SlaveError`'s display).
+                let failure = SlaveError { instance: "body".into(), call: "do_step", status: e.to_string() };
+                stop = StopReason::SlaveFailed { message: failure.to_string() };
                 break;
             }
             controller.step(h);

@@ -5,7 +5,7 @@
 use std::path::Path;
 
 use orchestrator::direct::DirectWalking;
-use orchestrator::scoring::FitnessKind;
+use orchestrator::scoring::{FitnessKind, StopReason};
 use orchestrator::system::{resolve, SystemDescription};
 use orchestrator::walking::WalkingEvaluator;
 use orchestrator::monolithic;
@@ -32,6 +32,8 @@ fn direct_evaluation_is_the_in_process_evaluation_bit_for_bit() {
         assert_eq!(got.stop, expected.stop, "{label}");
         assert_eq!(got.fitness.to_bits(), expected.fitness.to_bits(), "{label}");
         assert!(expected.metrics.time > 2.0, "{label}: {:?}", expected.metrics);
+        // One run of each kind: stopped by a rule, and completed.
+        assert_eq!(expected.stop == StopReason::Completed, label == "example gait", "{label}: {:?}", expected.stop);
     }
 }
 
