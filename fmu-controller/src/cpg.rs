@@ -376,6 +376,38 @@ fn sine_from_half_cotangent(q: f64) -> f64 {
     2.0 / (q + q.recip())
 }
 
+/// One leg's filtered signals and its curves at the present phase ([`Cpg::leg_now`]).
+#[derive(Debug, Clone, Copy)]
+pub struct LegNow<'a> {
+    signals: &'a [f64],
+    values: &'a [f64],
+    slopes: &'a [f64],
+    convergence: f64,
+    phase_rate: f64,
+}
+
+impl<'a> LegNow<'a> {
+    /// The first `n` curves only: a caller that cuts to a constant count lets the compiler
+    /// drop the bounds check of every read below it.
+    #[inline]
+    pub fn first(self, n: usize) -> LegNow<'a> {
+        LegNow { signals: &self.signals[..n], values: &self.values[..n], slopes: &self.slopes[..n], ..self }
+    }
+
+    /// Filtered signal `y` of curve `index`.
+    #[inline]
+    pub fn signal(&self, index: usize) -> f64 {
+        self.signals[index]
+    }
+
+    /// Signal `y` and its rate `ẏ = c·(curve(φ) − y) + curve′(φ)·φ̇` (Eq. 6) of curve `index`.
+    #[inline]
+    pub fn signal_and_rate(&self, index: usize) -> (f64, f64) {
+        let y = self.signals[index];
+        (y, self.convergence * (self.values[index] - y) + self.slopes[index] * self.phase_rate)
+    }
+}
+
 /// Scratch state of one RK4 evaluation: phases and per-leg signals.
 #[derive(Clone)]
 struct Rk4State {
@@ -524,33 +556,21 @@ impl Cpg {
 
     /// Signal `y` and its rate `ẏ` (the right-hand side of Eq. 6) of curve `index` for `leg`.
     pub fn signal_and_rate(&self, leg: Leg, index: usize) -> (f64, f64) {
-        self.signal_and_rate_at(leg, index, self.rates_now[leg.index()])
+        self.leg_now(leg, self.rates_now[leg.index()]).signal_and_rate(index)
     }
 
-    /// As [`Self::signal_and_rate`] with the leg's phase rate (rad/s) already at hand.
+    /// One leg's signals and curves now, with the leg's phase rate (rad/s) already at hand:
+    /// for a caller that reads many curves of a leg (the controller's set-points).
     #[inline]
-    pub fn signal_and_rate_at(&self, leg: Leg, index: usize, phase_rate: f64) -> (f64, f64) {
-        let y = self.signals[leg.index()][index];
+    pub fn leg_now(&self, leg: Leg, phase_rate: f64) -> LegNow<'_> {
         let now = &self.curves_now[leg.index()];
-        (
-            y,
-            self.convergence * (now.value[index] - y) + now.slope[index] * phase_rate,
-        )
-    }
-
-    /// One leg's filtered signals `y`, the curve values and the curve slopes now, one entry
-    /// per curve each: what [`Self::signal_and_rate_at`] reads, as slices for a caller that
-    /// reads many curves (the controller's set-points).
-    #[inline]
-    pub fn leg_now(&self, leg: Leg) -> (&[f64], &[f64], &[f64]) {
-        let now = &self.curves_now[leg.index()];
-        (&self.signals[leg.index()], &now.value, &now.slope)
-    }
-
-    /// Filter convergence factor c (1/s).
-    #[inline]
-    pub fn convergence(&self) -> f64 {
-        self.convergence
+        LegNow {
+            signals: &self.signals[leg.index()],
+            values: &now.value,
+            slopes: &now.slope,
+            convergence: self.convergence,
+            phase_rate,
+        }
     }
 
     /// Whether the phases, their rates and every filtered signal are finite. The curves are

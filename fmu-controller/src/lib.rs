@@ -300,22 +300,17 @@ impl Controller {
     /// The present set-points of all six joints ([`JOINT_NAMES`] order), gains clamped at 0.
     pub fn references(&self) -> [JointReference; JOINT_COUNT] {
         let rates = self.cpg.phase_rates();
-        let c = self.cpg.convergence();
         let mut references = [JointReference::default(); JOINT_COUNT];
         for leg in Leg::ALL {
-            // The leg's curves as slices of one checked length, so that the reads below need
-            // no bounds check each (the same arithmetic as `Cpg::signal_and_rate_at`).
-            let (signals, values, slopes) = self.cpg.leg_now(leg);
-            let (signals, values, slopes) = (&signals[..CURVE_COUNT], &values[..CURVE_COUNT], &slopes[..CURVE_COUNT]);
-            let rate = rates[leg.index()];
+            // Cut to the curve count, so that the reads below need no bounds check each.
+            let now = self.cpg.leg_now(leg, rates[leg.index()]).first(CURVE_COUNT);
             for joint in Joint::ALL {
-                let theta = curve_index(joint, Curve::ThetaRef);
-                let y = signals[theta];
+                let (theta_ref, theta_ref_rate) = now.signal_and_rate(curve_index(joint, Curve::ThetaRef));
                 references[joint_slot(leg, joint)] = JointReference::new(
-                    y,
-                    c * (values[theta] - y) + slopes[theta] * rate,
-                    signals[curve_index(joint, Curve::Stiffness)],
-                    signals[curve_index(joint, Curve::Damping)],
+                    theta_ref,
+                    theta_ref_rate,
+                    now.signal(curve_index(joint, Curve::Stiffness)),
+                    now.signal(curve_index(joint, Curve::Damping)),
                 );
             }
         }

@@ -11,6 +11,8 @@
 use std::path::Path;
 
 use fmu_controller::params::ControllerParams;
+use orchestrator::direct::DirectWalking;
+use orchestrator::scoring::FitnessKind;
 use orchestrator::system::{load_and_resolve, resolve, SystemDescription};
 use orchestrator::walking::WalkingEvaluator;
 use orchestrator::{locate, monolithic};
@@ -26,32 +28,31 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             Err(_) => parameters = Some(arg),
         }
     }
-    if path == "direct" {
-        let direct = orchestrator::direct::DirectWalking::new(orchestrator::scoring::FitnessKind::default())?;
-        let params = parameters_from(parameters.as_deref())?;
-        let mut simulated = 0.0;
-        for _ in 0..runs {
-            simulated += direct.evaluate(&params)?.metrics.time;
+    // One evaluation: the simulated time (s).
+    type Evaluate = Box<dyn FnMut(&[f64]) -> Result<f64, Box<dyn std::error::Error>>>;
+    let mut evaluate: Evaluate = match path.as_str() {
+        "direct" => {
+            let direct = DirectWalking::new(FitnessKind::default())?;
+            Box::new(move |params| Ok(direct.evaluate(params)?.metrics.time))
         }
-        println!("{path}: {runs} evaluations, {simulated:.3} s simulated");
-        return Ok(());
-    }
-    let mut evaluator = match path.as_str() {
         "in-process" => {
             let description = SystemDescription::default_walking(Path::new("unused"));
             let system = resolve(&description, monolithic::walking_interfaces())?;
-            WalkingEvaluator::new(&system, monolithic::walking_slaves(), monolithic::controller_parameter_names())?
+            let mut evaluator =
+                WalkingEvaluator::new(&system, monolithic::walking_slaves(), monolithic::controller_parameter_names())?;
+            Box::new(move |params| Ok(evaluator.evaluate(params)?.metrics.time))
         }
         "fmi" => {
             let system = load_and_resolve(&SystemDescription::default_walking(&locate::default_fmu_dir()))?;
-            WalkingEvaluator::from_fmus(&system, monolithic::controller_parameter_names())?
+            let mut evaluator = WalkingEvaluator::from_fmus(&system, monolithic::controller_parameter_names())?;
+            Box::new(move |params| Ok(evaluator.evaluate(params)?.metrics.time))
         }
         other => return Err(format!("unknown path {other:?}: use in-process, fmi or direct").into()),
     };
     let params = parameters_from(parameters.as_deref())?;
     let mut simulated = 0.0;
     for _ in 0..runs {
-        simulated += evaluator.evaluate(&params)?.metrics.time;
+        simulated += evaluate(&params)?;
     }
     println!("{path}: {runs} evaluations, {simulated:.3} s simulated");
     Ok(())

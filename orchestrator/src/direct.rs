@@ -4,19 +4,24 @@
 //!
 //! It runs the default walking system's coupling scheme (SPEC 4.1), stop rules and score
 //! exactly as [`crate::walking::WalkingEvaluator`] does over the in-process cores, and gives
-//! the same metrics bit for bit (a test asserts it). (The FMI path agrees with both while the
-//! values stay finite and in range; a non-finite torque is refused by the FMU's
-//! `fmi2SetReal`, which ends that run as a slave failure instead of a non-finite sample.) It is the strictest baseline of the FMI
-//! overhead benchmark: what remains of a walking evaluation when every interface is gone,
-//! so that the in-process path's own adapters (table look-ups per value) are counted as
-//! overhead too.
+//! the same metrics bit for bit (a test asserts it). The FMI path agrees with both while the
+//! values stay finite and in range: a non-finite torque is refused by the FMU's
+//! `fmi2SetReal`, which ends that run as a slave failure instead of a non-finite sample.
+//!
+//! It is the strictest baseline of the FMI overhead benchmark: what remains of a walking
+//! evaluation when every interface is gone, so that the master's generic machinery and the
+//! in-process path's adapters (table look-ups per value) count as overhead too.
 
-use fmu_body::{dof, Body, BodyModel, OutputGroup, Outputs, NQ};
+use std::path::Path;
+
+use fmu_body::{Body, BodyModel, OutputGroup, Outputs, NQ};
 use fmu_controller::params::{ControllerParams, ParamError};
 use fmu_controller::{ConfigError, Controller, ControllerConfig};
 
 use crate::error::SlaveError;
-use crate::scoring::{Fitness, FitnessKind, MetricsAccumulator, RunMetrics, StopReason, StopRules, WalkingSample, MAX_RUN_TIME};
+use crate::master::CommunicationPoints;
+use crate::scoring::{Fitness, FitnessKind, MetricsAccumulator, RunMetrics, StopReason, StopRules, WalkingSample};
+use crate::system::SystemDescription;
 
 /// Why a direct run could not be set up.
 #[derive(Debug, thiserror::Error)]
@@ -29,9 +34,9 @@ pub enum DirectError {
     Controller(#[from] ConfigError),
 }
 
-/// The default walking system run directly: the body of
-/// [`crate::system::walking_body_start_values`] (standing, stops on) and the default
-/// controller with the optimised parameters set, 1 ms communication steps for 10 s.
+/// The default walking system run directly: its body ([`crate::system::walking_body`]), the
+/// default controller with the optimised parameters set, its communication points and stop
+/// time ([`SystemDescription::default_walking`]).
 #[derive(Debug, Clone)]
 pub struct DirectWalking {
     model: BodyModel,
@@ -39,8 +44,8 @@ pub struct DirectWalking {
     qd0: [f64; NQ],
     rules: StopRules,
     fitness: Fitness,
-    step: f64,
-    stop_time: f64,
+    /// The default walking system's communication points.
+    clock: CommunicationPoints,
 }
 
 /// One direct run: its metrics, why it ended and its score.
@@ -54,28 +59,18 @@ pub struct DirectOutcome {
 impl DirectWalking {
     /// The default walking system's body and experiment, scored with `fitness`.
     pub fn new(fitness: FitnessKind) -> Result<Self, DirectError> {
-        // The body FMU's defaults (the swing scenario's) with the walking start values on
-        // top, as the system file sets them on the FMU.
-        let swing = fmu_body::scenario::swing();
-        let standing = fmu_body::scenario::standing();
-        let mut params = swing.params;
-        params.trunk_fixed = standing.params.trunk_fixed;
-        params.stops.enabled = true;
-        params.ground_height = standing.params.ground_height;
-        let mut q0 = swing.q0;
-        q0[dof::PELVIS_Y] = standing.q0[dof::PELVIS_Y];
-        q0[dof::HIP_L..].copy_from_slice(&standing.q0[dof::HIP_L..]);
-        let model = BodyModel::new(params)?;
-        let passive = &params.passive;
+        let body = crate::system::walking_body();
+        let experiment = SystemDescription::default_walking(Path::new("unused"));
+        let model = BodyModel::new(body.params)?;
+        let passive = &body.params.passive;
         let rules = StopRules::for_ranges([passive.hip, passive.knee, passive.ankle].map(|j| (j.theta_min, j.theta_max)));
         Ok(DirectWalking {
             model,
-            q0,
-            qd0: swing.qd0,
+            q0: body.q0,
+            qd0: body.qd0,
             rules,
-            fitness: Fitness::for_runs_of(fitness, MAX_RUN_TIME),
-            step: 1e-3,
-            stop_time: MAX_RUN_TIME,
+            fitness: Fitness::for_runs_of(fitness, experiment.stop_time),
+            clock: CommunicationPoints::new(experiment.start_time, experiment.stop_time, experiment.step),
         })
     }
 
@@ -83,16 +78,13 @@ impl DirectWalking {
     pub fn evaluate(&self, values: &[f64]) -> Result<DirectOutcome, DirectError> {
         let params = ControllerParams::from_flat(values)?;
         let mut controller = Controller::new(&ControllerConfig { params, ..ControllerConfig::default() })?;
-        let mut body = Body::new(self.model.clone(), 0.0, self.q0, self.qd0);
+        let mut body = Body::new(self.model.clone(), self.clock.start, self.q0, self.qd0);
         let mut outputs = Outputs::default();
         let mut accumulator = MetricsAccumulator::new();
-        // The master's communication points (`Master::step_count`, `Master::time_at`).
-        let span = self.stop_time / self.step;
-        let steps = (span - 1e-9 * span.max(1.0)).ceil().max(1.0) as usize;
-        let time_at = |k: usize| if k >= steps { self.stop_time } else { k as f64 * self.step };
+        let (clock, steps) = (&self.clock, self.clock.steps);
         let mut stop = StopReason::Completed;
         for k in 0..=steps {
-            let time = time_at(k);
+            let time = clock.time_at(k);
             // Exchange: the body's states (and com.y for the stop rules) to the controller,
             // its torques (direct feedthrough) back to the body.
             body.state_outputs(&mut outputs);
@@ -107,18 +99,14 @@ impl DirectWalking {
                 com_y: outputs.com[1],
                 pelvis_x: outputs.pelvis[0],
             };
-            if let Some(reason) = self.rules.check(&sample) {
-                if !matches!(reason, StopReason::NonFinite { .. }) {
-                    accumulator.add(&sample);
-                }
+            if let Some(reason) = accumulator.add_checked(&self.rules, &sample) {
                 stop = reason;
                 break;
             }
-            accumulator.add(&sample);
             if k == steps {
                 break;
             }
-            let h = time_at(k + 1) - time;
+            let h = clock.time_at(k + 1) - time;
             if let Err(e) = body.step(h) {
                 // Worded as the master words a slave's failure (`SlaveError`'s display).
                 let failure = SlaveError { instance: "body".into(), call: "do_step", status: e.to_string() };

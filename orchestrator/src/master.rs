@@ -80,6 +80,36 @@ pub struct ExchangeSlot {
     position: usize,
 }
 
+/// The communication points `t_k = t₀ + k·h`, `k = 0..=steps`, the last one clipped to the
+/// stop time (SPEC 4.1): the master's clock, shared with [`crate::direct`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CommunicationPoints {
+    pub start: f64,
+    pub stop: f64,
+    pub step: f64,
+    /// Number of communication steps (at least 1).
+    pub steps: usize,
+}
+
+impl CommunicationPoints {
+    pub fn new(start: f64, stop: f64, step: f64) -> Self {
+        let span = (stop - start) / step;
+        // A span within rounding of an integer is that integer (10 / 0.001 = 10000.000000000002).
+        let steps = (span - 1e-9 * span.max(1.0)).ceil().max(1.0) as usize;
+        CommunicationPoints { start, stop, step, steps }
+    }
+
+    /// The communication point k (s); the last one is the stop time exactly.
+    #[inline]
+    pub fn time_at(&self, k: usize) -> f64 {
+        if k >= self.steps {
+            self.stop
+        } else {
+            self.start + k as f64 * self.step
+        }
+    }
+}
+
 /// Read-only view of the exchange buffers at a communication point: the output values read
 /// from each slave (by `fmi2GetReal`) and written to the connected inputs.
 #[derive(Debug, Clone, Copy)]
@@ -329,19 +359,17 @@ impl Master {
 
     /// Number of communication steps from start to stop.
     pub fn step_count(&self) -> usize {
-        let span = (self.stop_time - self.start_time) / self.step;
-        // A span within rounding of an integer is that integer (10 / 0.001 = 10000.000000000002).
-        (span - 1e-9 * span.max(1.0)).ceil().max(1.0) as usize
+        self.clock().steps
     }
 
     /// The communication point k (s); the last one is the stop time exactly.
     #[inline]
     pub fn time_at(&self, k: usize, steps: usize) -> f64 {
-        if k >= steps {
-            self.stop_time
-        } else {
-            self.start_time + k as f64 * self.step
-        }
+        CommunicationPoints { steps, ..self.clock() }.time_at(k)
+    }
+
+    fn clock(&self) -> CommunicationPoints {
+        CommunicationPoints::new(self.start_time, self.stop_time, self.step)
     }
 
     /// Also reads outputs `value_references` of slave `fmu` at every communication point, for
@@ -403,7 +431,8 @@ impl Master {
     /// `observer` at every communication point. Errors of slave calls during the run do not
     /// abort: they end the run and are reported in [`RunEnd::failure`].
     pub fn run(&mut self, observer: &mut dyn Observer) -> RunEnd {
-        let steps = self.step_count();
+        let clock = self.clock();
+        let steps = clock.steps;
         let mut end = RunEnd {
             end_time: self.start_time,
             steps: 0,
@@ -411,7 +440,7 @@ impl Master {
             failure: None,
         };
         for k in 0..=steps {
-            let time = self.time_at(k, steps);
+            let time = clock.time_at(k);
             if let Err(e) = self.exchange() {
                 end.failure = Some(e);
                 return end;
@@ -432,7 +461,7 @@ impl Master {
             if k == steps {
                 break;
             }
-            let h = self.time_at(k + 1, steps) - time;
+            let h = clock.time_at(k + 1) - time;
             for slave in &mut self.slaves {
                 if let Err(e) = slave.do_step(time, h) {
                     end.failure = Some(e);

@@ -228,6 +228,27 @@ impl MetricsAccumulator {
         self.last = *sample;
     }
 
+    /// Applies the stop `rules` to `sample` and adds it: a sample that breaks a rule still
+    /// counts (the run is scored up to it), except a non-finite one (the run counts up to the
+    /// last finite sample). Returns the broken rule, which ends the run. (Always inlined: as a
+    /// function of its own, called once per communication point, it cost 17 instructions a
+    /// step more than the probe's inline code it replaced.)
+    #[inline(always)]
+    pub fn add_checked(&mut self, rules: &StopRules, sample: &WalkingSample) -> Option<StopReason> {
+        match rules.check(sample) {
+            None => {
+                self.add(sample);
+                None
+            }
+            Some(reason) => {
+                if !matches!(reason, StopReason::NonFinite { .. }) {
+                    self.add(sample);
+                }
+                Some(reason)
+            }
+        }
+    }
+
     /// The metrics up to the last sample added.
     pub fn metrics(&self) -> RunMetrics {
         match &self.start {

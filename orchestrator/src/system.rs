@@ -159,19 +159,31 @@ impl SystemDescription {
     }
 }
 
-/// The body's start values for walking: [`fmu_body::scenario::standing`] (free pelvis, stops
-/// on, feet flat on the ground, one foot 0.1 m ahead), as FMU parameter names.
+/// The body the walking system starts: the body FMU's defaults ([`fmu_body::scenario::swing`])
+/// with the posture of [`fmu_body::scenario::standing`] (free pelvis, feet flat on the ground,
+/// one foot 0.1 m ahead) and the physical stops on (SPEC 5.4). The system file sets it through
+/// [`walking_body_start_values`]; [`crate::direct`] builds it directly.
+pub fn walking_body() -> fmu_body::scenario::Scenario {
+    let (mut body, standing) = (fmu_body::scenario::swing(), fmu_body::scenario::standing());
+    body.params.trunk_fixed = standing.params.trunk_fixed;
+    body.params.stops.enabled = true;
+    body.params.ground_height = standing.params.ground_height;
+    body.q0[fmu_body::dof::PELVIS_Y] = standing.q0[fmu_body::dof::PELVIS_Y];
+    body.q0[fmu_body::dof::HIP_L..].copy_from_slice(&standing.q0[fmu_body::dof::HIP_L..]);
+    body
+}
+
+/// The start values that make the body FMU [`walking_body`], as FMU parameter names.
 pub fn walking_body_start_values() -> Vec<(String, toml::Value)> {
-    let standing = fmu_body::scenario::standing();
+    let body = walking_body();
     let mut values = vec![
-        ("trunk_fixed".to_owned(), toml::Value::Boolean(standing.params.trunk_fixed)),
-        // SPEC 5.4: the physical stops are on while walking.
-        ("stops.enabled".to_owned(), toml::Value::Boolean(true)),
-        ("ground.height".to_owned(), toml::Value::Float(standing.params.ground_height)),
-        ("pelvis.y0".to_owned(), toml::Value::Float(standing.q0[fmu_body::dof::PELVIS_Y])),
+        ("trunk_fixed".to_owned(), toml::Value::Boolean(body.params.trunk_fixed)),
+        ("stops.enabled".to_owned(), toml::Value::Boolean(body.params.stops.enabled)),
+        ("ground.height".to_owned(), toml::Value::Float(body.params.ground_height)),
+        ("pelvis.y0".to_owned(), toml::Value::Float(body.q0[fmu_body::dof::PELVIS_Y])),
     ];
     for (j, joint) in crate::scoring::JOINTS.iter().enumerate() {
-        values.push((format!("{joint}.angle0"), toml::Value::Float(standing.q0[fmu_body::dof::HIP_L + j])));
+        values.push((format!("{joint}.angle0"), toml::Value::Float(body.q0[fmu_body::dof::HIP_L + j])));
     }
     values
 }

@@ -262,16 +262,9 @@ impl Observer for WalkingProbe {
             com_y: v[COM_Y],
             pelvis_x: v[PELVIS_X],
         };
-        match self.rules.check(&sample) {
-            None => {
-                self.accumulator.add(&sample);
-                Ok(Flow::Continue)
-            }
+        match self.accumulator.add_checked(&self.rules, &sample) {
+            None => Ok(Flow::Continue),
             Some(reason) => {
-                // A non-finite sample is not scored: the run counts up to the last finite one.
-                if !matches!(reason, StopReason::NonFinite { .. }) {
-                    self.accumulator.add(&sample);
-                }
                 self.stop = Some(reason);
                 Ok(Flow::Stop)
             }
