@@ -301,7 +301,7 @@ fn advance_lanes(
         let raw = c0[c] + t * (c1[c] + t * (c2[c] + t * c3[c]));
         let clamped = if raw < lower[c] { lower[c] } else { raw };
         let clamped = if clamped > upper[c] { upper[c] } else { clamped };
-        let offset = signals[c] - value[c];
+        let offset = settled(signals[c] - value[c]);
         value[c] = clamped;
         slope[c] = c1[c] + t * (2.0 * c2[c] + 3.0 * t * c3[c]);
         signals[c] = clamped + offset * decay;
@@ -361,6 +361,30 @@ impl DecayCache {
         self.entries[self.next % self.entries.len()] = fresh;
         self.next = (self.next + 1) % self.entries.len();
         fresh
+    }
+}
+
+/// Below this size (in its own unit) a quantity that the exact flow decays geometrically,
+/// the lock's `cot(ψ/2)` or a filter offset `y − curve(φ)`, is taken as settled: zero.
+///
+/// Left alone, such a quantity decays into the subnormal range below 2.2e-308 and stays
+/// there, since the smallest subnormals times a factor above one half round back to
+/// themselves. Every multiply or divide with a subnormal operand or result then takes a
+/// microcode assist of about a hundred cycles: a controller run long enough (a few minutes
+/// of simulated time at the default coupling, a third of a second at the largest) became
+/// twice as slow for the rest of its run. At 1e-200 the quantity is far below the rounding
+/// of anything it feeds (ψ = π − 2·atan(q) is π to the last bit once |q| < 1e-16; a phase
+/// rate ω ∓ 2Kq, K ≤ 1000, moves by 2e-197 rad/s at most), and its products with the
+/// parameters stay clear of the subnormal range.
+const SETTLED: f64 = 1e-200;
+
+/// `x`, or zero once it has settled ([`SETTLED`]).
+#[inline(always)]
+fn settled(x: f64) -> f64 {
+    if x.abs() < SETTLED {
+        0.0
+    } else {
+        x
     }
 }
 
@@ -635,7 +659,7 @@ impl Cpg {
         let decay = self.decay.get(&self.oscillators, self.convergence, dt);
         // +∞ (in phase) stays +∞ also when the factor underflows to 0.
         if self.lock_cotangent.is_finite() {
-            self.lock_cotangent *= decay.lock;
+            self.lock_cotangent = settled(self.lock_cotangent * decay.lock);
         }
         // ψ/2 = acot(q) = π/2 − atan(q) ∈ (0, π), so ψ = π − 2·atan(q).
         let new_difference = PI - 2.0 * self.lock_cotangent.atan();
@@ -654,7 +678,7 @@ impl Cpg {
                 lanes.advance_inside(phase, signals, decay.filter);
             } else {
                 for ((c, y), curve) in signals.iter_mut().enumerate().zip(&self.curves) {
-                    let offset = *y - lanes.value[c];
+                    let offset = settled(*y - lanes.value[c]);
                     lanes.update(c, curve, phase);
                     *y = lanes.value[c] + offset * decay.filter;
                 }
@@ -902,6 +926,39 @@ mod tests {
                     assert!((rates[leg] - expected_rates[leg]).abs() < 1e-12);
                 }
             }
+        }
+    }
+
+    /// A lock and filters far faster than the run (K and c at their largest bounds): what
+    /// they decay ends at zero, never in the subnormal range (see [`SETTLED`]), and the
+    /// settled lock is exactly anti-phase.
+    #[test]
+    fn settled_quantities_become_zero_instead_of_subnormal() {
+        let normal_or_zero = |x: f64| x == 0.0 || x.abs() >= f64::MIN_POSITIVE;
+        let zero_curve = PeriodicPchip::new(&[(0.0, 0.0), (1.0, 0.0), (3.0, 0.0), (5.0, 0.0)], TAU, 1e-3).unwrap();
+        for frequency_hz in [0.0, 1.0] {
+            let oscillators = PhaseOscillators { frequency_hz, coupling: 1000.0 };
+            let mut curves = test_curves();
+            curves.push(zero_curve.clone());
+            let mut cpg =
+                Cpg::new(oscillators, 1000.0, Integrator::ExactFlow, curves, [0.4, 1.1], &[0.0, 100.0, 5.0, 3.0]).unwrap();
+            for step in 0..2000 {
+                cpg.step(1e-3);
+                let q = cpg.lock_cotangent;
+                assert!(normal_or_zero(q), "f {frequency_hz}, step {step}: cot(ψ/2) = {q:e}");
+                for leg in 0..2 {
+                    for c in 0..cpg.curve_count() {
+                        let (y, v) = (cpg.signals[leg][c], cpg.curves_now[leg].value[c]);
+                        assert!(
+                            normal_or_zero(y) && normal_or_zero(y - v),
+                            "f {frequency_hz}, step {step}, curve {c}: y {y:e}, curve {v:e}"
+                        );
+                    }
+                }
+            }
+            assert_eq!(cpg.lock_cotangent, 0.0);
+            assert_eq!(cpg.signal(Leg::Left, 3), 0.0);
+            assert!(locking_error(cpg.phases()) < 1e-15, "f {frequency_hz}: {:?}", cpg.phases());
         }
     }
 
