@@ -165,9 +165,11 @@ pub struct Cpg {
 /// Every curve evaluated at one leg's phase, one lane per curve, as a structure of arrays:
 /// the value and slope, the window the phase was found in, and a copy of that window's
 /// coefficients. The exact step then advances all curves of a leg in one loop without
-/// branches or lookups, which the compiler vectorises; a phase that left its window (when it
-/// crosses a knot, a few per cent of steps) sends that leg's step through the per-curve
-/// search instead. Both give the same numbers, bit for bit.
+/// branches or lookups, which the compiler vectorises. A lane whose window the phase left
+/// (it crossed a knot: a few per cent of steps) is first moved to the window that holds it,
+/// by a search; its value at the old phase stays, so the loop updates it with the rest. The
+/// loop evaluates a window's cubic as [`PeriodicPchip::value_and_derivative`] does, bit for
+/// bit.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 struct CurveLanes {
     /// Curve values.
@@ -212,6 +214,20 @@ impl CurveLanes {
     /// copies in the coefficients of the window it is found in.
     fn update(&mut self, c: usize, curve: &PeriodicPchip, phase: f64) {
         (self.value[c], self.slope[c]) = curve.value_and_derivative_near(phase, &mut self.hint[c]);
+        self.take_window(c, curve);
+    }
+
+    /// Moves lane `c` (curve `curve`) to the window holding `phase`, leaving its value and
+    /// slope (those at the last phase) for [`Self::advance_inside`] to update.
+    #[cold]
+    fn relocate(&mut self, c: usize, curve: &PeriodicPchip, phase: f64) {
+        self.hint[c] = curve.window_at(phase);
+        self.take_window(c, curve);
+    }
+
+    /// Copies in the coefficients of lane `c`'s window `hint[c]`.
+    #[inline]
+    fn take_window(&mut self, c: usize, curve: &PeriodicPchip) {
         let w: WindowCoefficients = curve.window(self.hint[c]).unwrap_or_default();
         self.from[c] = w.from;
         self.end[c] = w.end;
@@ -230,6 +246,18 @@ impl CurveLanes {
         let n = self.from.len();
         let (from, end) = (&self.from[..n], &self.end[..n]);
         from.iter().zip(end).fold(true, |inside, (&f, &e)| inside & (f <= phase) & (phase < e))
+    }
+
+    /// Moves every lane whose window does not hold `phase` to the one that does (a phase
+    /// that crossed a knot: usually one lane of a leg, a few per cent of steps).
+    #[cold]
+    #[inline(never)]
+    fn relocate_outside(&mut self, curves: &[PeriodicPchip], phase: f64) {
+        for (c, curve) in curves.iter().enumerate() {
+            if !(self.from[c] <= phase && phase < self.end[c]) {
+                self.relocate(c, curve, phase);
+            }
+        }
     }
 
     /// The exact flow's update of every lane at a `phase` inside all windows: each curve at
@@ -673,16 +701,11 @@ impl Cpg {
             wrap_phase(right + drift + 0.5 * change, TAU),
         ];
         for (leg, &phase) in new.iter().enumerate() {
-            let (lanes, signals) = (&mut self.curves_now[leg], &mut self.signals[leg]);
-            if lanes.all_inside(phase) {
-                lanes.advance_inside(phase, signals, decay.filter);
-            } else {
-                for ((c, y), curve) in signals.iter_mut().enumerate().zip(&self.curves) {
-                    let offset = settled(*y - lanes.value[c]);
-                    lanes.update(c, curve, phase);
-                    *y = lanes.value[c] + offset * decay.filter;
-                }
+            let lanes = &mut self.curves_now[leg];
+            if !lanes.all_inside(phase) {
+                lanes.relocate_outside(&self.curves, phase);
             }
+            lanes.advance_inside(phase, &mut self.signals[leg], decay.filter);
         }
         self.phases = new;
         self.refresh_rates();

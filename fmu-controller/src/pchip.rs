@@ -258,6 +258,14 @@ impl PeriodicPchip {
         (k, x - self.segments[k].phase)
     }
 
+    /// The index of the window holding `phase` (any real number): the window
+    /// [`Self::value_and_derivative_near`] moves its hint to, for a caller that keeps that
+    /// window's coefficients ([`Self::window`]) and evaluates them itself.
+    #[inline]
+    pub fn window_at(&self, phase: f64) -> usize {
+        self.locate(phase).0
+    }
+
     /// Value `y(φ)` at any phase (wrapped into the period).
     #[inline]
     pub fn value(&self, phase: f64) -> f64 {
