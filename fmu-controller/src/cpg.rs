@@ -170,55 +170,70 @@ pub struct Cpg {
 /// by a search; its value at the old phase stays, so the loop updates it with the rest. The
 /// loop evaluates a window's cubic as [`PeriodicPchip::value_and_derivative`] does, bit for
 /// bit.
+///
+/// The arrays lie one after another in one buffer ([`Lane`] names them): one bounds check
+/// and one pointer reach all of them, where separate vectors cost a check, a load and an
+/// argument each, every step.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 struct CurveLanes {
-    /// Curve values.
-    value: Vec<f64>,
-    /// Phase derivatives of the curves.
-    slope: Vec<f64>,
+    /// Number of lanes (curves).
+    n: usize,
+    /// The [`Lane::COUNT`] arrays of `n` values, in [`Lane`] order.
+    data: Vec<f64>,
     /// The window of each curve the phase was found in (see
     /// [`PeriodicPchip::value_and_derivative_near`]).
     hint: Vec<usize>,
-    /// The coefficients of window `hint` of each curve ([`PeriodicPchip::window`]).
-    from: Vec<f64>,
-    end: Vec<f64>,
-    origin: Vec<f64>,
-    c0: Vec<f64>,
-    c1: Vec<f64>,
-    c2: Vec<f64>,
-    c3: Vec<f64>,
-    lower: Vec<f64>,
-    upper: Vec<f64>,
+}
+
+/// The arrays of [`CurveLanes`]: curve value and phase derivative, then the coefficients of
+/// the window `hint` ([`PeriodicPchip::window`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Lane {
+    Value,
+    Slope,
+    From,
+    End,
+    Origin,
+    C0,
+    C1,
+    C2,
+    C3,
+    Lower,
+    Upper,
+}
+
+impl Lane {
+    const COUNT: usize = 11;
 }
 
 impl CurveLanes {
     fn new(n: usize) -> Self {
-        let zeros = vec![0.0; n];
-        CurveLanes {
-            value: zeros.clone(),
-            slope: zeros.clone(),
-            hint: vec![0; n],
-            from: zeros.clone(),
-            end: zeros.clone(),
-            origin: zeros.clone(),
-            c0: zeros.clone(),
-            c1: zeros.clone(),
-            c2: zeros.clone(),
-            c3: zeros.clone(),
-            lower: zeros.clone(),
-            upper: zeros,
-        }
+        CurveLanes { n, data: vec![0.0; Lane::COUNT * n], hint: vec![0; n] }
+    }
+
+    /// Lane array `lane`.
+    #[inline]
+    fn lane(&self, lane: Lane) -> &[f64] {
+        let start = lane as usize * self.n;
+        &self.data[start..start + self.n]
+    }
+
+    #[inline]
+    fn set(&mut self, lane: Lane, c: usize, value: f64) {
+        self.data[lane as usize * self.n + c] = value;
     }
 
     /// Re-evaluates lane `c` (curve `curve`) at `phase`, starting from its last window, and
     /// copies in the coefficients of the window it is found in.
     fn update(&mut self, c: usize, curve: &PeriodicPchip, phase: f64) {
-        (self.value[c], self.slope[c]) = curve.value_and_derivative_near(phase, &mut self.hint[c]);
+        let (value, slope) = curve.value_and_derivative_near(phase, &mut self.hint[c]);
+        self.set(Lane::Value, c, value);
+        self.set(Lane::Slope, c, slope);
         self.take_window(c, curve);
     }
 
     /// Moves lane `c` (curve `curve`) to the window holding `phase`, leaving its value and
-    /// slope (those at the last phase) for [`Self::advance_inside`] to update.
+    /// slope (those at the last phase) for [`Self::advance_if_inside`] to update.
     #[cold]
     fn relocate(&mut self, c: usize, curve: &PeriodicPchip, phase: f64) {
         self.hint[c] = curve.window_at(phase);
@@ -229,23 +244,19 @@ impl CurveLanes {
     #[inline]
     fn take_window(&mut self, c: usize, curve: &PeriodicPchip) {
         let w: WindowCoefficients = curve.window(self.hint[c]).unwrap_or_default();
-        self.from[c] = w.from;
-        self.end[c] = w.end;
-        self.origin[c] = w.origin;
-        self.c0[c] = w.value;
-        self.c1[c] = w.slope;
-        self.c2[c] = w.c2;
-        self.c3[c] = w.c3;
-        self.lower[c] = w.lower;
-        self.upper[c] = w.upper;
-    }
-
-    /// Whether `phase` lies in every lane's window.
-    #[inline(always)]
-    fn all_inside(&self, phase: f64) -> bool {
-        let n = self.from.len();
-        let (from, end) = (&self.from[..n], &self.end[..n]);
-        from.iter().zip(end).fold(true, |inside, (&f, &e)| inside & (f <= phase) & (phase < e))
+        for (lane, value) in [
+            (Lane::From, w.from),
+            (Lane::End, w.end),
+            (Lane::Origin, w.origin),
+            (Lane::C0, w.value),
+            (Lane::C1, w.slope),
+            (Lane::C2, w.c2),
+            (Lane::C3, w.c3),
+            (Lane::Lower, w.lower),
+            (Lane::Upper, w.upper),
+        ] {
+            self.set(lane, c, value);
+        }
     }
 
     /// Moves every lane whose window does not hold `phase` to the one that does (a phase
@@ -254,60 +265,64 @@ impl CurveLanes {
     #[inline(never)]
     fn relocate_outside(&mut self, curves: &[PeriodicPchip], phase: f64) {
         for (c, curve) in curves.iter().enumerate() {
-            if !(self.from[c] <= phase && phase < self.end[c]) {
+            if !(self.lane(Lane::From)[c] <= phase && phase < self.lane(Lane::End)[c]) {
                 self.relocate(c, curve, phase);
             }
         }
     }
 
-    /// The exact flow's update of every lane at a `phase` inside all windows: each curve at
-    /// `phase` as [`PeriodicPchip::value_and_derivative_near`] computes it (same operations,
-    /// same order; the clamp written as two selects), and each signal
-    /// `y ← curve(φ') + (y − curve(φ))·decay`.
-    fn advance_inside(&mut self, phase: f64, signals: &mut [f64], decay: f64) {
-        let n = self.value.len();
-        let l = self;
-        // The slices are handed to a function of their own, where the compiler knows they
-        // do not overlap (which it cannot know of the fields of one struct): that is what lets
-        // it vectorise the loop. The baseline path inlines it with that knowledge kept.
-        let (value, slope, signals) = (&mut l.value[..n], &mut l.slope[..n], &mut signals[..n]);
-        let (origin, c0, c1, c2) = (&l.origin[..n], &l.c0[..n], &l.c1[..n], &l.c2[..n]);
-        let (c3, lower, upper) = (&l.c3[..n], &l.lower[..n], &l.upper[..n]);
+    /// The exact flow's update of every lane, if `phase` lies in every lane's window: each
+    /// curve at `phase` as [`PeriodicPchip::value_and_derivative_near`] computes it (same
+    /// operations, same order; the clamp written as two selects), and each signal
+    /// `y ← curve(φ') + (y − curve(φ))·decay`. Returns false, changing nothing, if some
+    /// window does not hold `phase`.
+    #[inline]
+    fn advance_if_inside(&mut self, phase: f64, signals: &mut [f64], decay: f64) -> bool {
+        let n = self.n;
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU supports AVX2, checked just above.
-            unsafe { advance_lanes_avx2(phase, decay, value, slope, signals, origin, c0, c1, c2, c3, lower, upper) };
-            return;
+            return unsafe { advance_lanes_avx2(phase, decay, n, &mut self.data, signals) };
         }
-        advance_lanes(phase, decay, value, slope, signals, origin, c0, c1, c2, c3, lower, upper);
+        advance_lanes(phase, decay, n, &mut self.data, signals)
     }
 }
 
 /// [`advance_lanes`] compiled with AVX2 (four lanes per instruction).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-#[allow(clippy::too_many_arguments)]
-fn advance_lanes_avx2(
-    phase: f64,
-    decay: f64,
-    value: &mut [f64],
-    slope: &mut [f64],
-    signals: &mut [f64],
-    origin: &[f64],
-    c0: &[f64],
-    c1: &[f64],
-    c2: &[f64],
-    c3: &[f64],
-    lower: &[f64],
-    upper: &[f64],
-) {
-    advance_lanes(phase, decay, value, slope, signals, origin, c0, c1, c2, c3, lower, upper);
+fn advance_lanes_avx2(phase: f64, decay: f64, n: usize, data: &mut [f64], signals: &mut [f64]) -> bool {
+    advance_lanes(phase, decay, n, data, signals)
 }
 
-/// The loop of [`CurveLanes::advance_inside`] over slices of one length.
+/// The body of [`CurveLanes::advance_if_inside`] on its buffer `data` of `n` lanes: the
+/// arrays split apart, the windows checked, then [`advance_split_lanes`].
+#[inline(always)]
+fn advance_lanes(phase: f64, decay: f64, n: usize, data: &mut [f64], signals: &mut [f64]) -> bool {
+    let data = &mut data[..Lane::COUNT * n];
+    let (value, data) = data.split_at_mut(n);
+    let (slope, data) = data.split_at_mut(n);
+    let (from, data) = data.split_at(n);
+    let (end, data) = data.split_at(n);
+    let (origin, data) = data.split_at(n);
+    let (c0, data) = data.split_at(n);
+    let (c1, data) = data.split_at(n);
+    let (c2, data) = data.split_at(n);
+    let (c3, data) = data.split_at(n);
+    let (lower, upper) = data.split_at(n);
+    if !from.iter().zip(end).fold(true, |inside, (&f, &e)| inside & (f <= phase) & (phase < e)) {
+        return false;
+    }
+    advance_split_lanes(phase, decay, value, slope, &mut signals[..n], origin, c0, c1, c2, c3, lower, &upper[..n]);
+    true
+}
+
+/// The update loop over the lane arrays as slices of one length: as parameters of a function
+/// of their own, the compiler knows that they do not overlap (inlined, it keeps knowing),
+/// which is what lets it vectorise the loop.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn advance_lanes(
+fn advance_split_lanes(
     phase: f64,
     decay: f64,
     value: &mut [f64],
@@ -618,8 +633,8 @@ impl Cpg {
         let now = &self.curves_now[leg.index()];
         LegNow {
             signals: &self.signals[leg.index()],
-            values: &now.value,
-            slopes: &now.slope,
+            values: now.lane(Lane::Value),
+            slopes: now.lane(Lane::Slope),
             convergence: self.convergence,
             phase_rate,
         }
@@ -701,11 +716,11 @@ impl Cpg {
             wrap_phase(right + drift + 0.5 * change, TAU),
         ];
         for (leg, &phase) in new.iter().enumerate() {
-            let lanes = &mut self.curves_now[leg];
-            if !lanes.all_inside(phase) {
+            let (lanes, signals) = (&mut self.curves_now[leg], &mut self.signals[leg]);
+            if !lanes.advance_if_inside(phase, signals, decay.filter) {
                 lanes.relocate_outside(&self.curves, phase);
+                lanes.advance_if_inside(phase, signals, decay.filter);
             }
-            lanes.advance_inside(phase, &mut self.signals[leg], decay.filter);
         }
         self.phases = new;
         self.refresh_rates();
@@ -840,8 +855,8 @@ mod tests {
                     let (old, _) = curve.value_and_derivative(before[leg]);
                     let (value, slope) = curve.value_and_derivative(cpg.phases[leg]);
                     let lanes = &cpg.curves_now[leg];
-                    assert_eq!(lanes.value[c].to_bits(), value.to_bits(), "step {k}, leg {leg}, curve {c}");
-                    assert_eq!(lanes.slope[c].to_bits(), slope.to_bits(), "step {k}, leg {leg}, curve {c}");
+                    assert_eq!(lanes.lane(Lane::Value)[c].to_bits(), value.to_bits(), "step {k}, leg {leg}, curve {c}");
+                    assert_eq!(lanes.lane(Lane::Slope)[c].to_bits(), slope.to_bits(), "step {k}, leg {leg}, curve {c}");
                     expected[leg][c] = value + (expected[leg][c] - old) * decay;
                     let y = cpg.signals[leg][c];
                     assert_eq!(y.to_bits(), expected[leg][c].to_bits(), "step {k}, leg {leg}, curve {c}");
@@ -871,14 +886,17 @@ mod tests {
                 inputs.push(lower);
                 inputs.push(upper);
                 let [origin, c0, c1, c2, c3, value0, signal0, lower, upper] = &inputs[..] else { unreachable!() };
-                let (mut v_a, mut s_a, mut y_a) = (value0.clone(), vec![0.0; n], signal0.clone());
-                let (mut v_b, mut s_b, mut y_b) = (value0.clone(), vec![0.0; n], signal0.clone());
+                // The buffer in `Lane` order, every window holding the phase.
+                let (from, end) = (vec![-1.0; n], vec![1.0; n]);
+                let slope0 = vec![0.0; n];
+                let data: Vec<f64> = [value0, &slope0, &from, &end, origin, c0, c1, c2, c3, lower, upper].map(|v| v.as_slice()).concat();
+                let (mut data_a, mut y_a) = (data.clone(), signal0.clone());
+                let (mut data_b, mut y_b) = (data, signal0.clone());
                 // SAFETY: the CPU supports AVX2, checked above.
-                unsafe { advance_lanes_avx2(0.3, 0.97, &mut v_a, &mut s_a, &mut y_a, origin, c0, c1, c2, c3, lower, upper) };
-                advance_lanes(0.3, 0.97, &mut v_b, &mut s_b, &mut y_b, origin, c0, c1, c2, c3, lower, upper);
+                assert!(unsafe { advance_lanes_avx2(0.3, 0.97, n, &mut data_a, &mut y_a) });
+                assert!(advance_lanes(0.3, 0.97, n, &mut data_b, &mut y_b));
                 let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
-                assert_eq!(bits(&v_a), bits(&v_b), "values, n = {n}");
-                assert_eq!(bits(&s_a), bits(&s_b), "slopes, n = {n}");
+                assert_eq!(bits(&data_a), bits(&data_b), "values and slopes, n = {n}");
                 assert_eq!(bits(&y_a), bits(&y_b), "signals, n = {n}");
             }
         }
@@ -971,7 +989,7 @@ mod tests {
                 assert!(normal_or_zero(q), "f {frequency_hz}, step {step}: cot(ψ/2) = {q:e}");
                 for leg in 0..2 {
                     for c in 0..cpg.curve_count() {
-                        let (y, v) = (cpg.signals[leg][c], cpg.curves_now[leg].value[c]);
+                        let (y, v) = (cpg.signals[leg][c], cpg.curves_now[leg].lane(Lane::Value)[c]);
                         assert!(
                             normal_or_zero(y) && normal_or_zero(y - v),
                             "f {frequency_hz}, step {step}, curve {c}: y {y:e}, curve {v:e}"
