@@ -430,7 +430,10 @@ impl Master {
     /// Runs from the start time to the stop time (after [`Master::initialize`]), calling
     /// `observer` at every communication point. Errors of slave calls during the run do not
     /// abort: they end the run and are reported in [`RunEnd::failure`].
-    pub fn run(&mut self, observer: &mut dyn Observer) -> RunEnd {
+    ///
+    /// Generic over the observer so that a caller's concrete observers (the walking probe)
+    /// are compiled into the loop; `&mut dyn Observer` works as well.
+    pub fn run<O: Observer + ?Sized>(&mut self, observer: &mut O) -> RunEnd {
         let clock = self.clock();
         let steps = clock.steps;
         let mut end = RunEnd {

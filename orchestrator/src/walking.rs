@@ -356,15 +356,15 @@ impl WalkingEvaluator {
 
     /// Runs once with the controller parameters `values` (flat order of the names given at
     /// construction), observing with `extra` as well (e.g. a recorder).
-    pub fn run_with(&mut self, values: &[f64], extra: &mut dyn Observer) -> Result<WalkingOutcome, crate::Error> {
+    pub fn run_with<O: Observer + ?Sized>(&mut self, values: &[f64], extra: &mut O) -> Result<WalkingOutcome, crate::Error> {
         self.run_with_end(values, extra).map(|(outcome, _)| outcome)
     }
 
     /// As [`WalkingEvaluator::run_with`], also returning how the master's loop ended.
-    pub fn run_with_end(
+    pub fn run_with_end<O: Observer + ?Sized>(
         &mut self,
         values: &[f64],
-        extra: &mut dyn Observer,
+        extra: &mut O,
     ) -> Result<(WalkingOutcome, RunEnd), crate::Error> {
         if values.len() != self.parameter_refs.len() {
             return Err(crate::Error::Usage(format!(
