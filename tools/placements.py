@@ -14,7 +14,8 @@ three placements. Here each process runs a new copy of the executable (new pages
 extracts new copies of the FMUs, and the median over processes is reported.
 
 The executable defaults to the newest `target/release/deps/walking-*` (build it with
-`cargo bench -p orchestrator --bench walking --no-run` after `cargo xtask fmu`).
+`cargo bench -p orchestrator --bench walking --no-run` after `cargo xtask fmu`); run it from
+the repository root. The copies (about 60 MB each) stay on disk until the last process ends.
 """
 import glob
 import os
