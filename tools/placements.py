@@ -27,10 +27,10 @@ import sys
 import tempfile
 
 # "  direct     : fastest 1.358 ms (1591x real time), median 1.374 ms (1573x)"
-TIME = re.compile(r"^\s+(direct|in process|through FMI)\s*: fastest ([\d.]+) ms .*median ([\d.]+) ms")
+TIME = re.compile(r"^\s+(direct|in process|through FMI)\s*: fastest [\d.]+ ms .*median ([\d.]+) ms")
 # "  FMI overhead over in process: +17.0 % (median of round ratios), ..."
 OVERHEAD = re.compile(r"^\s+(.+ over .+): ([+-][\d.]+) % \(median of round ratios\)")
-CASE = re.compile(r"^summary .*\): (.+?), ([\d.]+) s of")
+CASE = re.compile(r"^summary .*\): (.+?), [\d.]+ s of")
 
 
 def newest_bench() -> str:
@@ -46,13 +46,16 @@ def one_process(executable: str, scratch: str, index: int) -> dict:
     # gets much of the same memory back (processes then alternated between two speeds).
     copy = os.path.join(scratch, f"walking-copy-{index}")
     shutil.copy2(executable, copy)
-    output = subprocess.run([copy, "--bench", "no-criterion-case"], capture_output=True, text=True, check=True).stdout
+    run = subprocess.run([copy, "--bench", "no-criterion-case"], capture_output=True, text=True)
+    if run.returncode != 0:
+        sys.exit(f"{executable} failed (exit {run.returncode}):\n{run.stderr[-2000:]}")
+    output = run.stdout
     cases, case = {}, None
     for line in output.splitlines():
         if m := CASE.match(line):
             case = cases.setdefault(m.group(1), {})
         elif case is not None and (m := TIME.match(line)):
-            case[f"{m.group(1)} median (ms)"] = float(m.group(3))
+            case[f"{m.group(1)} median (ms)"] = float(m.group(2))
         elif case is not None and (m := OVERHEAD.match(line)):
             case[f"{m.group(1)} (%)"] = float(m.group(2))
     if not cases:
@@ -63,8 +66,12 @@ def one_process(executable: str, scratch: str, index: int) -> dict:
 def main() -> None:
     if len(sys.argv) not in (2, 3):
         sys.exit(__doc__)
+    if not sys.argv[1].isdigit() or int(sys.argv[1]) < 1:
+        sys.exit(f"PROCESSES must be a positive whole number, not {sys.argv[1]!r}\n\n{__doc__}")
     processes = int(sys.argv[1])
     executable = sys.argv[2] if len(sys.argv) == 3 else newest_bench()
+    if not (os.path.isfile(executable) and os.access(executable, os.X_OK)):
+        sys.exit(f"{executable} is not an executable file")
     runs = []
     # The copies go next to the original: the same file system, and /tmp may be a RAM disk.
     with tempfile.TemporaryDirectory(dir=os.path.dirname(os.path.abspath(executable))) as scratch:
