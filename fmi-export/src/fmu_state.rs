@@ -14,7 +14,8 @@ const SNAPSHOT_TAG: u64 = 0x4558_4f46_4d49_3253; // "EXOFMI2S"
 
 /// Prefix of every serialized FMU state, so a foreign byte vector is refused at once.
 pub(crate) const SERIAL_MAGIC: &[u8; 16] = b"exo-gait-fmi2st\n";
-/// Version of the serialized layout after the magic.
+/// Version of the envelope after the magic (the layer's own fields). The model's part has
+/// its own version, [`FmuModel::STATE_LAYOUT`].
 const SERIAL_FORMAT: u32 = 1;
 
 /// What `fmi2GetFMUstate` hands out as `fmi2FMUstate`. `#[repr(C)]` so that the tag and
@@ -51,6 +52,11 @@ pub enum StateError {
     BadMagic,
     #[error("serialized FMU state format {found} is not the supported format {SERIAL_FORMAT}")]
     BadFormat { found: u32 },
+    #[error(
+        "serialized FMU state of `{model}` has state layout {found}; this build reads layout {expected} \
+         (the state was saved by another version of the FMU)"
+    )]
+    WrongLayout { model: &'static str, found: u32, expected: u32 },
     #[error("serialized FMU state belongs to model `{found}`, not `{expected}`")]
     WrongModel { found: String, expected: &'static str },
     #[error("serialized FMU state has GUID {found}, this FMU has {expected}")]
@@ -63,6 +69,7 @@ pub enum StateError {
 struct EnvelopeOut<'a, M> {
     format: u32,
     model_identifier: &'a str,
+    state_layout: u32,
     guid: &'a str,
     layer: &'a LayerState,
     model: &'a M,
@@ -74,7 +81,14 @@ struct EnvelopeOut<'a, M> {
 struct Header {
     format: u32,
     model_identifier: String,
+    /// Absent in states written before the field existed: layout 1.
+    #[serde(default = "first_layout")]
+    state_layout: u32,
     guid: String,
+}
+
+fn first_layout() -> u32 {
+    1
 }
 
 #[derive(Deserialize)]
@@ -134,6 +148,7 @@ impl<M: FmuModel> Snapshot<M> {
                 &EnvelopeOut {
                     format: SERIAL_FORMAT,
                     model_identifier: M::MODEL_IDENTIFIER,
+                    state_layout: M::STATE_LAYOUT,
                     guid,
                     layer: &self.layer,
                     model: &self.model,
@@ -152,6 +167,13 @@ impl<M: FmuModel> Snapshot<M> {
         }
         if header.model_identifier != M::MODEL_IDENTIFIER {
             return Err(StateError::WrongModel { found: header.model_identifier, expected: M::MODEL_IDENTIFIER });
+        }
+        if header.state_layout != M::STATE_LAYOUT {
+            return Err(StateError::WrongLayout {
+                model: M::MODEL_IDENTIFIER,
+                found: header.state_layout,
+                expected: M::STATE_LAYOUT,
+            });
         }
         if header.guid != guid {
             return Err(StateError::WrongGuid { found: header.guid, expected: guid.to_string() });

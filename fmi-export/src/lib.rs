@@ -72,6 +72,13 @@ pub trait FmuModel: Clone + Send + serde::Serialize + serde::de::DeserializeOwne
     /// The variable table, built once (e.g. in a `OnceLock`) and kept for the process.
     fn variables() -> &'static [Variable<Self>];
 
+    /// Version of the model's serialized state (its serde layout), written into every
+    /// serialized FMU state and checked when one is read back. Raise it whenever a change
+    /// to the model's fields changes that layout, so that a state serialized by an older
+    /// build is refused with a message naming both versions instead of a JSON parse error
+    /// (or, worse, read into the wrong fields).
+    const STATE_LAYOUT: u32 = 1;
+
     /// The default experiment written to the model description, if any.
     fn default_experiment() -> Option<DefaultExperiment> {
         None

@@ -824,7 +824,9 @@ fn corrupt_or_foreign_serialized_states_are_refused() {
         (good.replace("\"model_identifier\":\"oscillator\"", "\"model_identifier\":\"body\""), "`body`"),
         (good[..good.len() - 10].to_string(), "unreadable"),
         (good.replace("\"format\":1", "\"format\":2"), "format 2"),
+        (good.replace("\"state_layout\":1", "\"state_layout\":7"), "state layout 7; this build reads layout 1"),
     ];
+    assert!(good.contains("\"state_layout\":1"), "the model's layout is written: {good}");
     for (bytes, expected) in cases {
         let fmu = Fmu::initialized("corrupt");
         let mut restored: fmi2FMUstate = ptr::null_mut();
@@ -832,6 +834,15 @@ fn corrupt_or_foreign_serialized_states_are_refused() {
         assert_eq!(status, fmi2Error, "{expected}");
         assert!(restored.is_null());
         assert!(fmu.log.last_message().contains(expected), "{expected}: {}", fmu.log.last_message());
+    }
+    // A state written before the layout field existed is layout 1, this model's layout.
+    let older = good.replace("\"state_layout\":1,", "");
+    assert_ne!(older, good);
+    let fmu = Fmu::initialized("older");
+    let mut restored: fmi2FMUstate = ptr::null_mut();
+    unsafe {
+        assert_eq!(fmi2DeSerializeFMUstate(fmu.c, older.as_ptr() as *const fmi2Byte, older.len(), &mut restored), fmi2OK);
+        assert_eq!(fmi2FreeFMUstate(fmu.c, &mut restored), fmi2OK);
     }
     // A pointer that is not a snapshot.
     let fmu = Fmu::initialized("not-a-state");

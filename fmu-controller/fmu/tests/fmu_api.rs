@@ -7,7 +7,10 @@ mod common;
 use common::{integer_vr, per_joint, real_vr, Fmu};
 use std::ptr;
 
-use controller::{fmi2FreeFMUstate, fmi2GetFMUstate, fmi2SetFMUstate, fmi2SetInteger, ControllerFmu};
+use controller::{
+    fmi2DeSerializeFMUstate, fmi2FreeFMUstate, fmi2GetFMUstate, fmi2SerializeFMUstate, fmi2SerializedFMUstateSize,
+    fmi2SetFMUstate, fmi2SetInteger, ControllerFmu,
+};
 use fmi_export::types::fmi2Status::{fmi2Error, fmi2OK};
 use fmi_export::types::*;
 use fmu_controller::cpg::Leg;
@@ -314,6 +317,37 @@ fn fmu_state_round_trip_repeats_a_step_exactly() {
     fmu.step(0.1, 0.05);
     assert_eq!(fmu.get(&outputs), first);
     assert_eq!(unsafe { fmi2FreeFMUstate(fmu.c, &mut state) }, fmi2OK);
+}
+
+/// The controller's state layout changed (its lanes in one buffer): a state serialized by a
+/// build of layout 1 is refused, one of this build is read back.
+#[test]
+fn serialized_states_carry_the_controller_state_layout() {
+    let fmu = Fmu::new();
+    assert_eq!(fmu.exit_initialization(), fmi2OK);
+    fmu.step(0.0, 1e-3);
+    let mut state: fmi2FMUstate = ptr::null_mut();
+    let mut size = 0usize;
+    let bytes = unsafe {
+        assert_eq!(fmi2GetFMUstate(fmu.c, &mut state), fmi2OK);
+        assert_eq!(fmi2SerializedFMUstateSize(fmu.c, state, &mut size), fmi2OK);
+        let mut bytes = vec![0u8; size];
+        assert_eq!(fmi2SerializeFMUstate(fmu.c, state, bytes.as_mut_ptr() as *mut fmi2Byte, size), fmi2OK);
+        assert_eq!(fmi2FreeFMUstate(fmu.c, &mut state), fmi2OK);
+        String::from_utf8(bytes).expect("a serialized state is JSON after an ASCII prefix")
+    };
+    assert!(bytes.contains("\"state_layout\":2"), "{}", &bytes[..bytes.len().min(200)]);
+    let read_back = |bytes: &str| {
+        let mut restored: fmi2FMUstate = ptr::null_mut();
+        let status =
+            unsafe { fmi2DeSerializeFMUstate(fmu.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut restored) };
+        if !restored.is_null() {
+            assert_eq!(unsafe { fmi2FreeFMUstate(fmu.c, &mut restored) }, fmi2OK);
+        }
+        status
+    };
+    assert_eq!(read_back(&bytes), fmi2OK);
+    assert_eq!(read_back(&bytes.replace("\"state_layout\":2", "\"state_layout\":1")), fmi2Error);
 }
 
 #[test]
