@@ -779,11 +779,16 @@ impl Cpg {
                         + 2.0 * k3.phases[leg]
                         + k4.phases[leg]);
             for (i, y) in leg_signals.iter_mut().enumerate() {
-                *y += sixth
-                    * (k1.signals[leg][i]
-                        + 2.0 * k2.signals[leg][i]
-                        + 2.0 * k3.signals[leg][i]
-                        + k4.signals[leg][i]);
+                // A signal that decays onto a curve at zero (all of a curve's knots at 0)
+                // would otherwise turn subnormal and slow every later step, as the exact
+                // flow's offsets would (see `SETTLED`).
+                *y = settled(
+                    *y + sixth
+                        * (k1.signals[leg][i]
+                            + 2.0 * k2.signals[leg][i]
+                            + 2.0 * k3.signals[leg][i]
+                            + k4.signals[leg][i]),
+                );
             }
         }
         self.signals = signals;
@@ -1001,6 +1006,26 @@ mod tests {
             assert_eq!(cpg.signal(Leg::Left, 3), 0.0);
             assert!(locking_error(cpg.phases()) < 1e-15, "f {frequency_hz}: {:?}", cpg.phases());
         }
+    }
+
+    /// The RK4 integrator's signals are the state itself: one decaying onto a curve at zero
+    /// becomes zero, not subnormal.
+    #[test]
+    fn rk4_signals_on_a_zero_curve_become_zero_instead_of_subnormal() {
+        let normal_or_zero = |x: f64| x == 0.0 || x.abs() >= f64::MIN_POSITIVE;
+        let zero_curve = PeriodicPchip::new(&[(0.0, 0.0), (1.0, 0.0), (3.0, 0.0), (5.0, 0.0)], TAU, 1e-3).unwrap();
+        let oscillators = PhaseOscillators { frequency_hz: 1.0, coupling: 10.0 };
+        let mut cpg =
+            Cpg::new(oscillators, 1000.0, Integrator::Rk4 { max_step: 1e-4 }, vec![zero_curve], [0.4, 1.1], &[50.0]).unwrap();
+        // c·h = 0.1 a sub-step: the signal passes 1e-308 after about 7100 sub-steps (0.71 s).
+        for step in 0..1000 {
+            cpg.step(1e-3);
+            for leg in Leg::ALL {
+                let y = cpg.signal(leg, 0);
+                assert!(normal_or_zero(y), "step {step}, {leg:?}: y {y:e}");
+            }
+        }
+        assert_eq!([cpg.signal(Leg::Left, 0), cpg.signal(Leg::Right, 0)], [0.0, 0.0]);
     }
 
     #[test]
