@@ -160,6 +160,46 @@ pub struct Cpg {
     lock_cotangent: f64,
     /// The decay factors of the last few step sizes, reused while the master keeps its step.
     decay: DecayCache,
+    /// RK4's stage buffers, kept between steps so that a step allocates nothing.
+    #[serde(skip)]
+    rk4_work: Rk4Scratch,
+}
+
+/// Scratch space of [`Cpg::step`] under RK4: the stage point and the four stage rates, built
+/// on the first RK4 step. Not part of the state: every clone starts without it, it is never
+/// serialized, and it never makes two CPGs unequal.
+#[derive(Default)]
+struct Rk4Scratch(Option<Box<[Rk4State; 5]>>);
+
+impl Rk4Scratch {
+    /// The buffers for `n` curves per leg, built if missing or sized for another count.
+    fn take(&mut self, n: usize) -> Box<[Rk4State; 5]> {
+        match self.0.take() {
+            Some(work) if work[0].signals[0].len() == n => work,
+            _ => {
+                let scratch = Rk4State { phases: [0.0; 2], signals: [vec![0.0; n], vec![0.0; n]] };
+                Box::new(std::array::from_fn(|_| scratch.clone()))
+            }
+        }
+    }
+}
+
+impl Clone for Rk4Scratch {
+    fn clone(&self) -> Self {
+        Rk4Scratch(None)
+    }
+}
+
+impl PartialEq for Rk4Scratch {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+impl std::fmt::Debug for Rk4Scratch {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("Rk4Scratch")
+    }
 }
 
 /// Every curve evaluated at one leg's phase, one lane per curve, as a structure of arrays:
@@ -559,6 +599,7 @@ impl Cpg {
             rates_now: [0.0; 2],
             lock_cotangent: half_cotangent(wrap_phase(phases[1] - phases[0], TAU)),
             decay: DecayCache::new(&oscillators, convergence),
+            rk4_work: Rk4Scratch::default(),
         };
         cpg.evaluate_curves();
         cpg.refresh_rates();
@@ -667,30 +708,25 @@ impl Cpg {
         }
         match self.integrator {
             Integrator::ExactFlow => self.step_exact(dt),
-            Integrator::Rk4 { max_step } => {
-                // The small relative slack keeps e.g. 1e-3 / 1e-4 from becoming 11 sub-steps.
-                let count = ((dt / max_step) * (1.0 - 1e-12)).ceil().max(1.0);
-                let sub_step = dt / count;
-                let n = self.curves.len();
-                let scratch = Rk4State {
-                    phases: [0.0; 2],
-                    signals: [vec![0.0; n], vec![0.0; n]],
-                };
-                let mut work = [
-                    scratch.clone(),
-                    scratch.clone(),
-                    scratch.clone(),
-                    scratch.clone(),
-                    scratch,
-                ];
-                for _ in 0..count as u64 {
-                    self.step_rk4(sub_step, &mut work);
-                }
-                self.phases = self.phases.map(|p| wrap_phase(p, TAU));
-                self.evaluate_curves();
-                self.refresh_rates();
-            }
+            Integrator::Rk4 { max_step } => self.step_rk4_sub_stepped(dt, max_step),
         }
+    }
+
+    /// RK4 over `dt` in equal sub-steps of at most `max_step`. Kept out of [`Cpg::step`], so
+    /// that the default exact flow's code stays as it is whatever RK4 needs.
+    #[inline(never)]
+    fn step_rk4_sub_stepped(&mut self, dt: f64, max_step: f64) {
+        // The small relative slack keeps e.g. 1e-3 / 1e-4 from becoming 11 sub-steps.
+        let count = ((dt / max_step) * (1.0 - 1e-12)).ceil().max(1.0);
+        let sub_step = dt / count;
+        let mut work = self.rk4_work.take(self.curves.len());
+        for _ in 0..count as u64 {
+            self.step_rk4(sub_step, &mut work);
+        }
+        self.rk4_work.0 = Some(work);
+        self.phases = self.phases.map(|p| wrap_phase(p, TAU));
+        self.evaluate_curves();
+        self.refresh_rates();
     }
 
     /// The closed-form flow: phases exactly, then `y ← curve(φ') + (y − curve(φ))·e^{−c·dt}`.
@@ -1093,6 +1129,40 @@ mod tests {
         for i in 0..3 {
             assert!((coarse.signal(Leg::Left, i) - fine.signal(Leg::Left, i)).abs() < 1e-9);
         }
+    }
+
+    /// RK4's kept stage buffers are scratch, not state: a clone (which starts without them)
+    /// and a CPG whose curve count differs from the buffers' continue bit for bit.
+    #[test]
+    fn rk4_scratch_is_not_state() {
+        let mut original = cpg(Integrator::Rk4 { max_step: 1e-4 }, [0.4, 1.1]);
+        for _ in 0..50 {
+            original.step(1e-3);
+        }
+        let mut copy = original.clone();
+        assert_eq!(copy, original);
+        for _ in 0..50 {
+            original.step(1e-3);
+            copy.step(1e-3);
+        }
+        assert_eq!(copy.phases().map(f64::to_bits), original.phases().map(f64::to_bits));
+        for c in 0..original.curve_count() {
+            assert_eq!(copy.signal(Leg::Right, c).to_bits(), original.signal(Leg::Right, c).to_bits());
+        }
+        // Buffers sized for another curve count are rebuilt.
+        let mut fewer = Cpg::new(
+            PhaseOscillators { frequency_hz: 1.0, coupling: 10.0 },
+            5.0,
+            Integrator::Rk4 { max_step: 1e-4 },
+            test_curves()[..1].to_vec(),
+            [0.4, 1.1],
+            &[0.0],
+        )
+        .unwrap();
+        fewer.rk4_work = Rk4Scratch(Some(original.rk4_work.take(original.curve_count())));
+        fewer.step(1e-3);
+        assert!(fewer.signal(Leg::Left, 0).is_finite());
+        assert_eq!(fewer.rk4_work.0.as_ref().map(|w| w[0].signals[0].len()), Some(1));
     }
 
     #[test]
