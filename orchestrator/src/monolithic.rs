@@ -92,6 +92,11 @@ struct OutputsFresh {
     energy: bool,
 }
 
+/// First value reference of the in-process body's torque inputs (six, [`JOINTS`] order).
+const BODY_TORQUES: usize = 0;
+/// First value reference of its joint angles (six), followed by the six joint velocities.
+const BODY_ANGLES: usize = NJ;
+
 /// The body core as a slave. Defaults: [`fmu_body::scenario::swing`], as the FMU's.
 pub struct BodyCore {
     name: String,
@@ -119,8 +124,12 @@ impl BodyCore {
             variables.push(variable(name, causality, var_type, None));
         };
         use Causality::{Input, Output, Parameter};
-        // In the order of the body FMU's table (all angles, all velocities, all passive
-        // torques), so that both paths exchange the same requests.
+        // In the order of the body FMU's table (all torques, all angles, all velocities, all
+        // passive torques), so that both paths exchange the same requests: one run of six
+        // torques, one of twelve joint states ([`BODY_TORQUES`], [`BODY_ANGLES`]).
+        for (j, joint) in JOINTS.iter().enumerate() {
+            add(format!("{joint}.torque"), BodyVar::Torque(j), Input, VarType::Real);
+        }
         for (j, joint) in JOINTS.iter().enumerate() {
             add(format!("{joint}.angle"), BodyVar::Angle(j), Output, VarType::Real);
         }
@@ -147,7 +156,6 @@ impl BodyCore {
         add("energy.kinetic".into(), BodyVar::KineticEnergy, Output, VarType::Real);
         add("energy.potential".into(), BodyVar::PotentialEnergy, Output, VarType::Real);
         for (j, joint) in JOINTS.iter().enumerate() {
-            add(format!("{joint}.torque"), BodyVar::Torque(j), Input, VarType::Real);
             add(format!("{joint}.angle0"), BodyVar::Q0(dof::HIP_L + j), Parameter, VarType::Real);
             add(format!("{joint}.velocity0"), BodyVar::Qd0(dof::HIP_L + j), Parameter, VarType::Real);
         }
@@ -265,6 +273,17 @@ impl Slave for BodyCore {
             self.fresh.state = true;
         }
         for (&vr, out) in value_references.iter().zip(values.iter_mut()) {
+            // The joint states, which the master reads every step, straight from the state
+            // outputs; any other variable through the table.
+            let state = (vr as usize).wrapping_sub(BODY_ANGLES);
+            if state < NJ {
+                *out = self.outputs.angle[state];
+                continue;
+            }
+            if let Some(&velocity) = self.outputs.velocity.get(state.wrapping_sub(NJ)) {
+                *out = velocity;
+                continue;
+            }
             // Real value references are the first entries of the table (Booleans come last).
             let Some(&var) = self.table.get(vr as usize) else {
                 return Err(SlaveError {
@@ -316,9 +335,10 @@ impl Slave for BodyCore {
             return Err(self.error("set", "not initialised"));
         };
         for (&vr, &value) in value_references.iter().zip(values) {
-            match self.table.get(vr as usize) {
-                Some(BodyVar::Torque(j)) => body.torque[*j] = value,
-                _ => {
+            // The torques are the body's only Real inputs.
+            match body.torque.get_mut((vr as usize).wrapping_sub(BODY_TORQUES)) {
+                Some(torque) => *torque = value,
+                None => {
                     return Err(SlaveError {
                         instance: self.name.clone(),
                         call: "set",
@@ -368,6 +388,12 @@ enum ControllerVar {
     Stiffness0(usize),
     Damping0(usize),
 }
+
+/// Value references of the in-process controller's first variables (its table order): the
+/// joint angles (six), the joint velocities (six), then the torques (six).
+const CONTROLLER_ANGLES: usize = 0;
+const CONTROLLER_VELOCITIES: usize = JOINT_COUNT;
+const CONTROLLER_TORQUES: usize = 2 * JOINT_COUNT;
 
 /// The controller core as a slave. Defaults: [`ControllerConfig::default`], as the FMU's.
 pub struct ControllerCore {
@@ -516,6 +542,12 @@ impl Slave for ControllerCore {
         }
         let mut references = None;
         for (&vr, out) in value_references.iter().zip(values.iter_mut()) {
+            // The torques, which the master reads every step, at once; any other variable
+            // through the table.
+            if let Some(&torque) = self.torques.get((vr as usize).wrapping_sub(CONTROLLER_TORQUES)) {
+                *out = torque;
+                continue;
+            }
             let Some(&var) = self.table.get(vr as usize) else {
                 return Err(SlaveError {
                     instance: self.name.clone(),
@@ -552,16 +584,19 @@ impl Slave for ControllerCore {
 
     fn set_real(&mut self, value_references: &[u32], values: &[f64]) -> Result<(), SlaveError> {
         for (&vr, &value) in value_references.iter().zip(values) {
-            match self.table.get(vr as usize) {
-                Some(ControllerVar::Angle(j)) => self.angles[*j] = value,
-                Some(ControllerVar::Velocity(j)) => self.velocities[*j] = value,
-                _ => {
-                    return Err(SlaveError {
-                        instance: self.name.clone(),
-                        call: "set",
-                        status: format!("Real value reference {vr} is not an input"),
-                    })
-                }
+            // The joint angles and velocities are the controller's only inputs.
+            let angle = (vr as usize).wrapping_sub(CONTROLLER_ANGLES);
+            let velocity = (vr as usize).wrapping_sub(CONTROLLER_VELOCITIES);
+            if let Some(slot) = self.angles.get_mut(angle) {
+                *slot = value;
+            } else if let Some(slot) = self.velocities.get_mut(velocity) {
+                *slot = value;
+            } else {
+                return Err(SlaveError {
+                    instance: self.name.clone(),
+                    call: "set",
+                    status: format!("Real value reference {vr} is not an input"),
+                });
             }
         }
         self.torques_current = false;
@@ -672,6 +707,53 @@ mod tests {
         assert_eq!(direct.0.metrics(), outcome.metrics);
         assert_eq!(direct.0.stop_reason(), evaluator.probe().stop_reason());
         assert_eq!(direct.0.last_sample(), evaluator.probe().last_sample());
+    }
+
+    /// The get and set fast paths address these blocks by value reference without the table.
+    #[test]
+    fn fast_paths_name_the_table_blocks() {
+        let body = BodyCore::new("body");
+        let real_vr = |interface: &ModelInterface, name: &str| {
+            interface.variables.iter().find(|v| v.name == name && v.var_type == VarType::Real).map(|v| v.value_reference as usize)
+        };
+        for (j, joint) in JOINTS.iter().enumerate() {
+            assert_eq!(body.table[BODY_TORQUES + j], BodyVar::Torque(j));
+            assert_eq!(body.table[BODY_ANGLES + j], BodyVar::Angle(j));
+            assert_eq!(body.table[BODY_ANGLES + NJ + j], BodyVar::Velocity(j));
+            assert_eq!(real_vr(&body.interface, &format!("{joint}.torque")), Some(BODY_TORQUES + j));
+            assert_eq!(real_vr(&body.interface, &format!("{joint}.velocity")), Some(BODY_ANGLES + NJ + j));
+        }
+        let controller = ControllerCore::new("controller");
+        for (j, joint) in JOINTS.iter().enumerate() {
+            assert_eq!(controller.table[CONTROLLER_ANGLES + j], ControllerVar::Angle(j));
+            assert_eq!(controller.table[CONTROLLER_VELOCITIES + j], ControllerVar::Velocity(j));
+            assert_eq!(controller.table[CONTROLLER_TORQUES + j], ControllerVar::Torque(j));
+            assert_eq!(real_vr(&controller.interface, &format!("{joint}.torque")), Some(CONTROLLER_TORQUES + j));
+        }
+    }
+
+    /// A request outside the fast paths' blocks still goes through the table, and a set of
+    /// anything but an input is refused.
+    #[test]
+    fn reads_outside_the_state_blocks_and_refused_sets() {
+        let mut body = BodyCore::new("body");
+        body.initialize(0.0).expect("initialise");
+        let com_y = body.interface.variables.iter().find(|v| v.name == "com.y").expect("com.y").value_reference;
+        let angle = (BODY_ANGLES) as u32;
+        let mut values = [0.0; 3];
+        body.get_real(&[com_y, angle, angle + NJ as u32], &mut values).expect("get");
+        let state = body.body().expect("body").state;
+        assert_eq!(values[1], state.q[dof::HIP_L]);
+        assert_eq!(values[2], state.qd[dof::HIP_L]);
+        assert!(values[0] > 0.5, "com.y {}", values[0]);
+        assert!(body.set_real(&[angle], &[0.1]).is_err(), "an angle is not an input");
+        assert!(body.set_real(&[BODY_TORQUES as u32 + 5], &[0.1]).is_ok());
+        assert!(body.get_real(&[9999], &mut values[..1]).is_err());
+        let mut controller = ControllerCore::new("controller");
+        controller.initialize(0.0).expect("initialise");
+        assert!(controller.set_real(&[CONTROLLER_TORQUES as u32], &[1.0]).is_err(), "a torque is not an input");
+        assert!(controller.set_real(&[CONTROLLER_VELOCITIES as u32 + 5], &[1.0]).is_ok());
+        assert!(controller.get_real(&[9999], &mut values[..1]).is_err());
     }
 
     #[test]
