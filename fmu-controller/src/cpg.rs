@@ -182,6 +182,11 @@ impl Rk4Scratch {
             }
         }
     }
+
+    /// Keeps `work` for the next RK4 step.
+    fn keep(&mut self, work: Box<[Rk4State; 5]>) {
+        self.0 = Some(work);
+    }
 }
 
 impl Clone for Rk4Scratch {
@@ -723,7 +728,7 @@ impl Cpg {
         for _ in 0..count as u64 {
             self.step_rk4(sub_step, &mut work);
         }
-        self.rk4_work.0 = Some(work);
+        self.rk4_work.keep(work);
         self.phases = self.phases.map(|p| wrap_phase(p, TAU));
         self.evaluate_curves();
         self.refresh_rates();
@@ -1159,7 +1164,7 @@ mod tests {
             &[0.0],
         )
         .unwrap();
-        fewer.rk4_work = Rk4Scratch(Some(original.rk4_work.take(original.curve_count())));
+        fewer.rk4_work.keep(original.rk4_work.take(original.curve_count()));
         fewer.step(1e-3);
         assert!(fewer.signal(Leg::Left, 0).is_finite());
         assert_eq!(fewer.rk4_work.0.as_ref().map(|w| w[0].signals[0].len()), Some(1));
