@@ -147,11 +147,9 @@ pub struct Cpg {
     curves: Vec<PeriodicPchip>,
     /// `[φ_L, φ_R]`, wrapped into `[0, 2π)` after every step.
     phases: [f64; 2],
-    /// Filtered signal `y` of each curve, per leg.
-    signals: [Vec<f64>; 2],
-    /// Each curve at each leg's present phase: evaluated once per step, then shared by the
-    /// outputs and the next exact step.
-    curves_now: [CurveLanes; 2],
+    /// Each leg's filtered signal `y` of each curve, and each curve at the leg's present
+    /// phase: evaluated once per step, then shared by the outputs and the next exact step.
+    lanes: CurveLanes,
     /// Phase rates `[φ̇_L, φ̇_R]` (rad/s) at the present phases, computed once per step.
     rates_now: [f64; 2],
     /// `cot(ψ/2)` of the phase difference `ψ = φ_R − φ_L ∈ [0, 2π)`, the quantity the locking
@@ -165,15 +163,16 @@ pub struct Cpg {
     rk4_work: Rk4Scratch,
 }
 
-/// Scratch space of [`Cpg::step`] under RK4: the stage point and the four stage rates, built
+/// Scratch space of [`Cpg::step`] under RK4: the state being integrated (copied out of the
+/// lanes and back once a communication step), the stage point and the four stage rates, built
 /// on the first RK4 step. Not part of the state: every clone starts without it, it is never
 /// serialized, and it never makes two CPGs unequal.
 #[derive(Default)]
-struct Rk4Scratch(Option<Box<[Rk4State; 5]>>);
+struct Rk4Scratch(Option<Box<[Rk4State; 6]>>);
 
 impl Rk4Scratch {
     /// The buffers for `n` curves per leg, built if missing or sized for another count.
-    fn take(&mut self, n: usize) -> Box<[Rk4State; 5]> {
+    fn take(&mut self, n: usize) -> Box<[Rk4State; 6]> {
         match self.0.take() {
             Some(work) if work[0].signals[0].len() == n => work,
             _ => {
@@ -184,7 +183,7 @@ impl Rk4Scratch {
     }
 
     /// Keeps `work` for the next RK4 step.
-    fn keep(&mut self, work: Box<[Rk4State; 5]>) {
+    fn keep(&mut self, work: Box<[Rk4State; 6]>) {
         self.0 = Some(work);
     }
 }
@@ -207,33 +206,56 @@ impl std::fmt::Debug for Rk4Scratch {
     }
 }
 
-/// Every curve evaluated at one leg's phase, one lane per curve, as a structure of arrays:
-/// the value and slope, the window the phase was found in, and a copy of that window's
-/// coefficients. The exact step then advances all curves of a leg in one loop without
-/// branches or lookups, which the compiler vectorises. A lane whose window the phase left
-/// (it crossed a knot: a few per cent of steps) is first moved to the window that holds it,
-/// by a search; its value at the old phase stays, so the loop updates it with the rest. The
-/// loop evaluates a window's cubic as [`PeriodicPchip::value_and_derivative`] does, bit for
-/// bit.
+/// Every curve of both legs evaluated at its leg's phase, one lane per (leg, curve), as a
+/// structure of arrays: the filtered signal, the curve's value and slope, the window the
+/// phase was found in, and a copy of that window's coefficients. Lane `leg·curves + c` is
+/// curve `c` of `leg`, so each leg's lanes are one run of every array.
+///
+/// The exact step advances all lanes of both legs in one loop without branches or lookups,
+/// which the compiler vectorises. The lanes are padded to a whole number of [`LANE_BLOCK`]s,
+/// so the loop runs whole vectors only: the controller's 18 lanes (9 curves a leg) are 5
+/// blocks of 4, where one loop a leg ran two blocks and a scalar lane each, and paid its
+/// set-up twice. A padding lane has the widest finite window, `[f64::MIN, f64::MAX)` (a
+/// state is serialized as JSON, which has no infinities), and a zero cubic, clamp and signal,
+/// so it stays zero.
+///
+/// A lane keeps its window while its leg's phase stays inside it. Rather than test every
+/// lane every step, each leg keeps the intersection of its lanes' windows ([`Self::holds`]):
+/// `from_c ≤ φ < end_c` for every lane `c` exactly when `max from_c ≤ φ < min end_c`. When
+/// the phase leaves it (it crossed a knot: a few per cent of steps), the lanes whose window
+/// no longer holds the phase are moved to the one that does, by a search; their values at
+/// the old phase stay, so the loop updates them with the rest. The loop evaluates a window's
+/// cubic as [`PeriodicPchip::value_and_derivative`] does, bit for bit.
 ///
 /// The arrays lie one after another in one buffer ([`Lane`] names them): one bounds check
 /// and one pointer reach all of them, where separate vectors cost a check, a load and an
 /// argument each, every step.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 struct CurveLanes {
-    /// Number of lanes (curves).
+    /// Curves per leg.
+    curves: usize,
+    /// Number of lanes: `2·curves` rounded up to a multiple of [`LANE_BLOCK`].
     n: usize,
     /// The [`Lane::COUNT`] arrays of `n` values, in [`Lane`] order.
     data: Vec<f64>,
-    /// The window of each curve the phase was found in (see
+    /// The window of each curve lane (`2·curves`, no padding) the phase was found in (see
     /// [`PeriodicPchip::value_and_derivative_near`]).
     hint: Vec<usize>,
+    /// Per leg, the phases `[from, end)` inside every one of its lanes' windows.
+    common_window: [(f64, f64); 2],
 }
 
-/// The arrays of [`CurveLanes`]: curve value and phase derivative, then the coefficients of
-/// the window `hint` ([`PeriodicPchip::window`]).
+/// Lanes the exact step's loop handles at once (four `f64` in an AVX2 register).
+const LANE_BLOCK: usize = 4;
+
+/// The arrays of [`CurveLanes`]: the lane's leg, the filtered signal, curve value and phase
+/// derivative, then the coefficients of the window `hint` ([`PeriodicPchip::window`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Lane {
+    /// 0 for the left leg's lanes, 1 for the right leg's and the padding: the loop picks
+    /// each lane's phase by it.
+    Side,
+    Signal,
     Value,
     Slope,
     From,
@@ -248,48 +270,98 @@ enum Lane {
 }
 
 impl Lane {
-    const COUNT: usize = 11;
+    const COUNT: usize = 13;
 }
 
 impl CurveLanes {
-    fn new(n: usize) -> Self {
-        CurveLanes { n, data: vec![0.0; Lane::COUNT * n], hint: vec![0; n] }
+    /// Lanes for `curves` curves a leg, every signal at `initial_signals` (one per curve, the
+    /// same for both legs), curve values zero until [`Self::evaluate`].
+    fn new(curves: usize, initial_signals: &[f64]) -> Self {
+        let n = (2 * curves).div_ceil(LANE_BLOCK) * LANE_BLOCK;
+        let mut lanes = CurveLanes {
+            curves,
+            n,
+            data: vec![0.0; Lane::COUNT * n],
+            hint: vec![0; 2 * curves],
+            common_window: [(0.0, 0.0); 2],
+        };
+        for lane in curves..n {
+            lanes.set(Lane::Side, lane, 1.0);
+        }
+        for lane in 2 * curves..n {
+            lanes.set(Lane::From, lane, f64::MIN);
+            lanes.set(Lane::End, lane, f64::MAX);
+        }
+        for leg in 0..2 {
+            lanes.leg_mut(Lane::Signal, leg).copy_from_slice(initial_signals);
+        }
+        lanes
     }
 
-    /// Lane array `lane`.
+    /// Lane array `lane`, padding included.
     #[inline]
     fn lane(&self, lane: Lane) -> &[f64] {
         let start = lane as usize * self.n;
         &self.data[start..start + self.n]
     }
 
+    /// `leg`'s run of lane array `lane`: one value per curve.
     #[inline]
-    fn set(&mut self, lane: Lane, c: usize, value: f64) {
-        self.data[lane as usize * self.n + c] = value;
+    fn leg(&self, lane: Lane, leg: usize) -> &[f64] {
+        let start = lane as usize * self.n + leg * self.curves;
+        &self.data[start..start + self.curves]
     }
 
-    /// Re-evaluates lane `c` (curve `curve`) at `phase`, starting from its last window, and
-    /// copies in the coefficients of the window it is found in.
-    fn update(&mut self, c: usize, curve: &PeriodicPchip, phase: f64) {
-        let (value, slope) = curve.value_and_derivative_near(phase, &mut self.hint[c]);
-        self.set(Lane::Value, c, value);
-        self.set(Lane::Slope, c, slope);
-        self.take_window(c, curve);
-    }
-
-    /// Moves lane `c` (curve `curve`) to the window holding `phase`, leaving its value and
-    /// slope (those at the last phase) for [`Self::advance_if_inside`] to update.
-    #[cold]
-    fn relocate(&mut self, c: usize, curve: &PeriodicPchip, phase: f64) {
-        self.hint[c] = curve.window_at(phase);
-        self.take_window(c, curve);
-    }
-
-    /// Copies in the coefficients of lane `c`'s window `hint[c]`.
     #[inline]
-    fn take_window(&mut self, c: usize, curve: &PeriodicPchip) {
-        let w: WindowCoefficients = curve.window(self.hint[c]).unwrap_or_default();
-        for (lane, value) in [
+    fn leg_mut(&mut self, lane: Lane, leg: usize) -> &mut [f64] {
+        let start = lane as usize * self.n + leg * self.curves;
+        &mut self.data[start..start + self.curves]
+    }
+
+    #[inline]
+    fn set(&mut self, lane: Lane, index: usize, value: f64) {
+        self.data[lane as usize * self.n + index] = value;
+    }
+
+    /// Whether every lane's window holds its leg's phase in `phases`.
+    #[inline]
+    fn holds(&self, phases: [f64; 2]) -> bool {
+        self.leg_holds(0, phases[0]) & self.leg_holds(1, phases[1])
+    }
+
+    /// Whether every window of `leg`'s lanes holds `phase`.
+    #[inline]
+    fn leg_holds(&self, leg: usize, phase: f64) -> bool {
+        let (from, end) = self.common_window[leg];
+        (from <= phase) & (phase < end)
+    }
+
+    /// Recomputes `leg`'s [`Self::common_window`] from its lanes' windows.
+    fn refresh_common_window(&mut self, leg: usize) {
+        let from = self.leg(Lane::From, leg).iter().fold(f64::MIN, |a, &b| a.max(b));
+        let end = self.leg(Lane::End, leg).iter().fold(f64::MAX, |a, &b| a.min(b));
+        self.common_window[leg] = (from, end);
+    }
+
+    /// Re-evaluates every curve lane at its leg's phase in `phases`, starting from its last
+    /// window, with the coefficients of the window it is found in.
+    fn evaluate(&mut self, curves: &[PeriodicPchip], phases: [f64; 2]) {
+        for lane in 0..2 * self.curves {
+            let curve = &curves[lane % self.curves];
+            let phase = phases[lane / self.curves];
+            let (value, slope) = curve.value_and_derivative_near(phase, &mut self.hint[lane]);
+            self.set(Lane::Value, lane, value);
+            self.set(Lane::Slope, lane, slope);
+            self.take_window(lane, curve);
+        }
+        (0..2).for_each(|leg| self.refresh_common_window(leg));
+    }
+
+    /// Copies in the coefficients of `lane`'s window `hint[lane]`.
+    #[inline]
+    fn take_window(&mut self, lane: usize, curve: &PeriodicPchip) {
+        let w: WindowCoefficients = curve.window(self.hint[lane]).unwrap_or_default();
+        for (array, value) in [
             (Lane::From, w.from),
             (Lane::End, w.end),
             (Lane::Origin, w.origin),
@@ -300,66 +372,72 @@ impl CurveLanes {
             (Lane::Lower, w.lower),
             (Lane::Upper, w.upper),
         ] {
-            self.set(lane, c, value);
+            self.set(array, lane, value);
         }
     }
 
-    /// Moves every lane whose window does not hold `phase` to the one that does (a phase
-    /// that crossed a knot: usually one lane of a leg, a few per cent of steps).
+    /// Moves every lane whose window does not hold its leg's phase in `phases` to the one that
+    /// does, leaving its value and slope (those at the last phase) for [`Self::advance`] to
+    /// update (a phase that crossed a knot: usually one lane, a few per cent of steps).
     #[cold]
     #[inline(never)]
-    fn relocate_outside(&mut self, curves: &[PeriodicPchip], phase: f64) {
-        for (c, curve) in curves.iter().enumerate() {
-            if !(self.lane(Lane::From)[c] <= phase && phase < self.lane(Lane::End)[c]) {
-                self.relocate(c, curve, phase);
+    fn relocate_outside(&mut self, curves: &[PeriodicPchip], phases: [f64; 2]) {
+        for (leg, phase) in phases.into_iter().enumerate() {
+            if self.leg_holds(leg, phase) {
+                continue;
             }
+            for (c, curve) in curves.iter().enumerate().take(self.curves) {
+                let lane = leg * self.curves + c;
+                if !(self.lane(Lane::From)[lane] <= phase && phase < self.lane(Lane::End)[lane]) {
+                    self.hint[lane] = curve.window_at(phase);
+                    self.take_window(lane, curve);
+                }
+            }
+            self.refresh_common_window(leg);
         }
     }
 
-    /// The exact flow's update of every lane, if `phase` lies in every lane's window: each
-    /// curve at `phase` as [`PeriodicPchip::value_and_derivative_near`] computes it (same
-    /// operations, same order; the clamp written as two selects), and each signal
-    /// `y ← curve(φ') + (y − curve(φ))·decay`. Returns false, changing nothing, if some
-    /// window does not hold `phase`.
+    /// The exact flow's update of every lane to its leg's phase in `phases`, which its window
+    /// must hold ([`Self::holds`]): each curve at the phase as
+    /// [`PeriodicPchip::value_and_derivative_near`] computes it (same operations, same order;
+    /// the clamp written as two selects), and each signal `y ← curve(φ') + (y − curve(φ))·decay`.
     #[inline]
-    fn advance_if_inside(&mut self, phase: f64, signals: &mut [f64], decay: f64) -> bool {
+    fn advance(&mut self, phases: [f64; 2], decay: f64) {
         let n = self.n;
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU supports AVX2, checked just above.
-            return unsafe { advance_lanes_avx2(phase, decay, n, &mut self.data, signals) };
+            return unsafe { advance_lanes_avx2(phases, decay, n, &mut self.data) };
         }
-        advance_lanes(phase, decay, n, &mut self.data, signals)
+        advance_lanes(phases, decay, n, &mut self.data)
     }
 }
 
 /// [`advance_lanes`] compiled with AVX2 (four lanes per instruction).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn advance_lanes_avx2(phase: f64, decay: f64, n: usize, data: &mut [f64], signals: &mut [f64]) -> bool {
-    advance_lanes(phase, decay, n, data, signals)
+fn advance_lanes_avx2(phases: [f64; 2], decay: f64, n: usize, data: &mut [f64]) {
+    advance_lanes(phases, decay, n, data)
 }
 
-/// The body of [`CurveLanes::advance_if_inside`] on its buffer `data` of `n` lanes: the
-/// arrays split apart, the windows checked, then [`advance_split_lanes`].
+/// The body of [`CurveLanes::advance`] on its buffer `data` of `n` lanes: the arrays split
+/// apart, then [`advance_split_lanes`].
 #[inline(always)]
-fn advance_lanes(phase: f64, decay: f64, n: usize, data: &mut [f64], signals: &mut [f64]) -> bool {
+fn advance_lanes(phases: [f64; 2], decay: f64, n: usize, data: &mut [f64]) {
     let data = &mut data[..Lane::COUNT * n];
+    let (side, data) = data.split_at_mut(n);
+    let (signal, data) = data.split_at_mut(n);
     let (value, data) = data.split_at_mut(n);
     let (slope, data) = data.split_at_mut(n);
-    let (from, data) = data.split_at(n);
-    let (end, data) = data.split_at(n);
+    // The window bounds are for the search (`relocate_outside`), not for the loop.
+    let (_from_end, data) = data.split_at(2 * n);
     let (origin, data) = data.split_at(n);
     let (c0, data) = data.split_at(n);
     let (c1, data) = data.split_at(n);
     let (c2, data) = data.split_at(n);
     let (c3, data) = data.split_at(n);
     let (lower, upper) = data.split_at(n);
-    if !from.iter().zip(end).fold(true, |inside, (&f, &e)| inside & (f <= phase) & (phase < e)) {
-        return false;
-    }
-    advance_split_lanes(phase, decay, value, slope, &mut signals[..n], origin, c0, c1, c2, c3, lower, &upper[..n]);
-    true
+    advance_split_lanes(phases, decay, side, value, slope, signal, origin, c0, c1, c2, c3, lower, &upper[..n]);
 }
 
 /// The update loop over the lane arrays as slices of one length: as parameters of a function
@@ -368,8 +446,9 @@ fn advance_lanes(phase: f64, decay: f64, n: usize, data: &mut [f64], signals: &m
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn advance_split_lanes(
-    phase: f64,
+    [left, right]: [f64; 2],
     decay: f64,
+    side: &[f64],
     value: &mut [f64],
     slope: &mut [f64],
     signals: &mut [f64],
@@ -382,9 +461,10 @@ fn advance_split_lanes(
     upper: &[f64],
 ) {
     let n = value.len();
-    let (slope, signals, origin, c0, c1) = (&mut slope[..n], &mut signals[..n], &origin[..n], &c0[..n], &c1[..n]);
-    let (c2, c3, lower, upper) = (&c2[..n], &c3[..n], &lower[..n], &upper[..n]);
+    let (side, slope, signals, origin, c0) = (&side[..n], &mut slope[..n], &mut signals[..n], &origin[..n], &c0[..n]);
+    let (c1, c2, c3, lower, upper) = (&c1[..n], &c2[..n], &c3[..n], &lower[..n], &upper[..n]);
     for c in 0..n {
+        let phase = if side[c] == 0.0 { left } else { right };
         let t = phase - origin[c];
         let raw = c0[c] + t * (c1[c] + t * (c2[c] + t * c3[c]));
         let clamped = if raw < lower[c] { lower[c] } else { raw };
@@ -591,16 +671,14 @@ impl Cpg {
                 initial: initial_signals.len(),
             });
         }
-        let n = curves.len();
         let phases = initial_phases.map(|p| wrap_phase(p, TAU));
         let mut cpg = Self {
             oscillators,
             convergence,
             integrator,
+            lanes: CurveLanes::new(curves.len(), initial_signals),
             curves,
             phases,
-            signals: [initial_signals.to_vec(), initial_signals.to_vec()],
-            curves_now: [CurveLanes::new(n), CurveLanes::new(n)],
             rates_now: [0.0; 2],
             lock_cotangent: half_cotangent(wrap_phase(phases[1] - phases[0], TAU)),
             decay: DecayCache::new(&oscillators, convergence),
@@ -611,14 +689,9 @@ impl Cpg {
         Ok(cpg)
     }
 
-    /// Refreshes [`Self::curves_now`] at the present phases.
+    /// Refreshes [`Self::lanes`]' curves at the present phases.
     fn evaluate_curves(&mut self) {
-        for leg in 0..2 {
-            let phase = self.phases[leg];
-            for (c, curve) in self.curves.iter().enumerate() {
-                self.curves_now[leg].update(c, curve, phase);
-            }
-        }
+        self.lanes.evaluate(&self.curves, self.phases);
     }
 
     /// Refreshes [`Self::rates_now`] at the present state: from `cot(ψ/2)` for the exact flow
@@ -664,7 +737,7 @@ impl Cpg {
     /// Filtered signal `y` of curve `index` for `leg` now.
     #[inline]
     pub fn signal(&self, leg: Leg, index: usize) -> f64 {
-        self.signals[leg.index()][index]
+        self.lanes.leg(Lane::Signal, leg.index())[index]
     }
 
     /// Signal `y` and its rate `ẏ` (the right-hand side of Eq. 6) of curve `index` for `leg`.
@@ -676,11 +749,11 @@ impl Cpg {
     /// for a caller that reads many curves of a leg (the controller's set-points).
     #[inline]
     pub fn leg_now(&self, leg: Leg, phase_rate: f64) -> LegNow<'_> {
-        let now = &self.curves_now[leg.index()];
+        let leg = leg.index();
         LegNow {
-            signals: &self.signals[leg.index()],
-            values: now.lane(Lane::Value),
-            slopes: now.lane(Lane::Slope),
+            signals: self.lanes.leg(Lane::Signal, leg),
+            values: self.lanes.leg(Lane::Value, leg),
+            slopes: self.lanes.leg(Lane::Slope, leg),
             convergence: self.convergence,
             phase_rate,
         }
@@ -699,10 +772,7 @@ impl Cpg {
             // A NaN or an infinity makes the sum non-finite (∞ − ∞ is NaN), so one sum checks
             // them all with one add per value; a sum of finite values overflows only past
             // 1e308, which no valid signal reaches (and would be worth refusing).
-            Integrator::Rk4 { .. } => {
-                let sum = |values: &[f64]| values.iter().sum::<f64>();
-                (phases + sum(&self.signals[0]) + sum(&self.signals[1])).is_finite()
-            }
+            Integrator::Rk4 { .. } => (phases + self.lanes.lane(Lane::Signal).iter().sum::<f64>()).is_finite(),
         }
     }
 
@@ -725,11 +795,19 @@ impl Cpg {
         let count = ((dt / max_step) * (1.0 - 1e-12)).ceil().max(1.0);
         let sub_step = dt / count;
         let mut work = self.rk4_work.take(self.curves.len());
-        for _ in 0..count as u64 {
-            self.step_rk4(sub_step, &mut work);
+        let [state, stages @ ..] = &mut *work;
+        state.phases = self.phases;
+        for (leg, signals) in state.signals.iter_mut().enumerate() {
+            signals.copy_from_slice(self.lanes.leg(Lane::Signal, leg));
         }
+        for _ in 0..count as u64 {
+            self.step_rk4(sub_step, state, stages);
+        }
+        for (leg, signals) in state.signals.iter().enumerate() {
+            self.lanes.leg_mut(Lane::Signal, leg).copy_from_slice(signals);
+        }
+        self.phases = state.phases.map(|p| wrap_phase(p, TAU));
         self.rk4_work.keep(work);
-        self.phases = self.phases.map(|p| wrap_phase(p, TAU));
         self.evaluate_curves();
         self.refresh_rates();
     }
@@ -756,13 +834,10 @@ impl Cpg {
             wrap_phase(left + drift - 0.5 * change, TAU),
             wrap_phase(right + drift + 0.5 * change, TAU),
         ];
-        for (leg, &phase) in new.iter().enumerate() {
-            let (lanes, signals) = (&mut self.curves_now[leg], &mut self.signals[leg]);
-            if !lanes.advance_if_inside(phase, signals, decay.filter) {
-                lanes.relocate_outside(&self.curves, phase);
-                lanes.advance_if_inside(phase, signals, decay.filter);
-            }
+        if !self.lanes.holds(new) {
+            self.lanes.relocate_outside(&self.curves, new);
         }
+        self.lanes.advance(new, decay.filter);
         self.phases = new;
         self.refresh_rates();
     }
@@ -783,14 +858,11 @@ impl Cpg {
         }
     }
 
-    /// One classical RK4 step of the joint ODE (φ_L, φ_R, y_L…, y_R…); `work` is scratch
-    /// space: the stage point and the four stage rates.
-    fn step_rk4(&mut self, dt: f64, work: &mut [Rk4State; 5]) {
+    /// One classical RK4 step of the joint ODE (φ_L, φ_R, y_L…, y_R…) from `state`; `work` is
+    /// scratch space: the stage point and the four stage rates.
+    fn step_rk4(&self, dt: f64, state: &mut Rk4State, work: &mut [Rk4State; 5]) {
         let [point, k1, k2, k3, k4] = work;
-        let base = Rk4State {
-            phases: self.phases,
-            signals: std::mem::take(&mut self.signals),
-        };
+        let base = &*state;
         let stage = |point: &mut Rk4State, rate: &Rk4State, scale: f64| {
             for leg in 0..2 {
                 point.phases[leg] = base.phases[leg] + scale * rate.phases[leg];
@@ -803,7 +875,7 @@ impl Cpg {
                 }
             }
         };
-        self.rk4_rate(&base, k1);
+        self.rk4_rate(base, k1);
         stage(point, k1, 0.5 * dt);
         self.rk4_rate(point, k2);
         stage(point, k2, 0.5 * dt);
@@ -811,10 +883,8 @@ impl Cpg {
         stage(point, k3, dt);
         self.rk4_rate(point, k4);
         let sixth = dt / 6.0;
-        let mut signals = base.signals;
-        for (leg, leg_signals) in signals.iter_mut().enumerate() {
-            self.phases[leg] = base.phases[leg]
-                + sixth
+        for (leg, leg_signals) in state.signals.iter_mut().enumerate() {
+            state.phases[leg] += sixth
                     * (k1.phases[leg]
                         + 2.0 * k2.phases[leg]
                         + 2.0 * k3.phases[leg]
@@ -832,7 +902,6 @@ impl Cpg {
                 );
             }
         }
-        self.signals = signals;
     }
 }
 
@@ -877,36 +946,41 @@ mod tests {
     /// The exact step's vectorised update of all curves (taken while every phase stays in
     /// its window) gives, bit for bit, what evaluating each curve on its own gives: the
     /// curves at the new phases and the Eq. 6 filter `y ← curve(φ') + (y − curve(φ))·e^{−c·dt}`,
-    /// over many knot crossings and step sizes.
+    /// over many knot crossings and step sizes. The padding lanes stay zero.
     #[test]
     fn curve_lanes_match_curve_by_curve_evaluation_bit_for_bit() {
         let curves = test_curves();
         let mut cpg = cpg(Integrator::ExactFlow, [0.4, 2.0]);
-        let mut expected = cpg.signals.clone();
-        // Legs stepped by the vectorised update (no window changed) and by the search.
+        // 3 curves a leg: 6 lanes and 2 of padding.
+        assert_eq!((cpg.lanes.n, cpg.lanes.hint.len()), (8, 6));
+        let mut expected: Vec<Vec<f64>> = (0..2).map(|leg| cpg.lanes.leg(Lane::Signal, leg).to_vec()).collect();
+        // Steps by the vectorised update alone (no window changed) and after a search.
         let (mut vectorised, mut searched) = (0, 0);
         for k in 0..6000 {
             let dt = if k % 7 == 3 { 2.5e-3 } else { 1e-3 };
             let before = cpg.phases;
-            let hints_before = [cpg.curves_now[0].hint.clone(), cpg.curves_now[1].hint.clone()];
+            let hints_before = cpg.lanes.hint.clone();
             cpg.step(dt);
+            if cpg.lanes.hint == hints_before {
+                vectorised += 1;
+            } else {
+                searched += 1;
+            }
             let decay = (-3.0 * dt).exp();
             for leg in 0..2 {
-                if cpg.curves_now[leg].hint == hints_before[leg] {
-                    vectorised += 1;
-                } else {
-                    searched += 1;
-                }
                 for (c, curve) in curves.iter().enumerate() {
                     let (old, _) = curve.value_and_derivative(before[leg]);
                     let (value, slope) = curve.value_and_derivative(cpg.phases[leg]);
-                    let lanes = &cpg.curves_now[leg];
-                    assert_eq!(lanes.lane(Lane::Value)[c].to_bits(), value.to_bits(), "step {k}, leg {leg}, curve {c}");
-                    assert_eq!(lanes.lane(Lane::Slope)[c].to_bits(), slope.to_bits(), "step {k}, leg {leg}, curve {c}");
+                    let lanes = &cpg.lanes;
+                    assert_eq!(lanes.leg(Lane::Value, leg)[c].to_bits(), value.to_bits(), "step {k}, leg {leg}, curve {c}");
+                    assert_eq!(lanes.leg(Lane::Slope, leg)[c].to_bits(), slope.to_bits(), "step {k}, leg {leg}, curve {c}");
                     expected[leg][c] = value + (expected[leg][c] - old) * decay;
-                    let y = cpg.signals[leg][c];
+                    let y = cpg.signal(Leg::ALL[leg], c);
                     assert_eq!(y.to_bits(), expected[leg][c].to_bits(), "step {k}, leg {leg}, curve {c}");
                 }
+            }
+            for lane in [Lane::Signal, Lane::Value, Lane::Slope] {
+                assert_eq!(cpg.lanes.lane(lane)[6..], [0.0; 2], "step {k}: padding of {lane:?}");
             }
         }
         assert!(vectorised > 10 * searched && searched > 50, "{vectorised} vectorised, {searched} searched");
@@ -925,25 +999,26 @@ mod tests {
                 seed ^= seed << 17;
                 (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
             };
-            for n in [1, 3, 4, 7, 9, 13] {
+            for n in [1, 3, 4, 7, 9, 13, 20] {
                 let mut inputs: Vec<Vec<f64>> = (0..7).map(|_| (0..n).map(|_| next()).collect()).collect();
                 // Narrow clamp ranges so that both selects are taken.
                 let (lower, upper): (Vec<f64>, Vec<f64>) = (0..n).map(|_| (-0.05, 0.05 + next().abs())).unzip();
                 inputs.push(lower);
                 inputs.push(upper);
                 let [origin, c0, c1, c2, c3, value0, signal0, lower, upper] = &inputs[..] else { unreachable!() };
-                // The buffer in `Lane` order, every window holding the phase.
+                // The buffer in `Lane` order: lanes of both legs, every window holding the phase.
+                let side: Vec<f64> = (0..n).map(|lane| if 2 * lane < n { 0.0 } else { 1.0 }).collect();
                 let (from, end) = (vec![-1.0; n], vec![1.0; n]);
                 let slope0 = vec![0.0; n];
-                let data: Vec<f64> = [value0, &slope0, &from, &end, origin, c0, c1, c2, c3, lower, upper].map(|v| v.as_slice()).concat();
-                let (mut data_a, mut y_a) = (data.clone(), signal0.clone());
-                let (mut data_b, mut y_b) = (data, signal0.clone());
+                let data: Vec<f64> =
+                    [&side, signal0, value0, &slope0, &from, &end, origin, c0, c1, c2, c3, lower, upper].map(|v| v.as_slice()).concat();
+                let (mut data_a, mut data_b) = (data.clone(), data);
                 // SAFETY: the CPU supports AVX2, checked above.
-                assert!(unsafe { advance_lanes_avx2(0.3, 0.97, n, &mut data_a, &mut y_a) });
-                assert!(advance_lanes(0.3, 0.97, n, &mut data_b, &mut y_b));
+                unsafe { advance_lanes_avx2([0.3, -0.2], 0.97, n, &mut data_a) };
+                advance_lanes([0.3, -0.2], 0.97, n, &mut data_b);
                 let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
-                assert_eq!(bits(&data_a), bits(&data_b), "values and slopes, n = {n}");
-                assert_eq!(bits(&y_a), bits(&y_b), "signals, n = {n}");
+                assert_eq!(bits(&data_a), bits(&data_b), "signals, values and slopes, n = {n}");
+                assert_ne!(bits(&data_a[n..2 * n]), bits(signal0), "n = {n}: the signals did not move");
             }
         }
     }
@@ -1035,7 +1110,7 @@ mod tests {
                 assert!(normal_or_zero(q), "f {frequency_hz}, step {step}: cot(ψ/2) = {q:e}");
                 for leg in 0..2 {
                     for c in 0..cpg.curve_count() {
-                        let (y, v) = (cpg.signals[leg][c], cpg.curves_now[leg].lane(Lane::Value)[c]);
+                        let (y, v) = (cpg.lanes.leg(Lane::Signal, leg)[c], cpg.lanes.leg(Lane::Value, leg)[c]);
                         assert!(
                             normal_or_zero(y) && normal_or_zero(y - v),
                             "f {frequency_hz}, step {step}, curve {c}: y {y:e}, curve {v:e}"

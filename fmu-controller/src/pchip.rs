@@ -168,6 +168,18 @@ pub fn wrap_phase(x: f64, period: f64) -> f64 {
         // The common case in the hot loop: already wrapped, skip the costly `fmod`.
         return x;
     }
+    // Within one period of the range (a phase difference, a phase that just crossed the
+    // period): what `rem_euclid` computes, without its `fmod`. For x in (−P, 0) the remainder
+    // is x itself and `rem_euclid` adds P; for x in [P, 2P) the remainder x − P is exact
+    // (Sterbenz), so the subtraction gives it bit for bit. x = −P is left to `rem_euclid`,
+    // which gives −0.
+    if x < 0.0 && x > -period {
+        let wrapped = x + period;
+        return if wrapped >= period { 0.0 } else { wrapped };
+    }
+    if x >= period && x < 2.0 * period {
+        return x - period;
+    }
     let wrapped = x.rem_euclid(period);
     if wrapped >= period {
         0.0
@@ -453,6 +465,38 @@ mod tests {
 
     fn curve(knots: &[(f64, f64)]) -> PeriodicPchip {
         PeriodicPchip::new(knots, P, 1e-3).unwrap()
+    }
+
+    /// `rem_euclid` with the tiny-negative rule: what `wrap_phase` computed before its fast
+    /// paths for one period either side of the range.
+    fn wrap_by_rem_euclid(x: f64, period: f64) -> f64 {
+        let wrapped = x.rem_euclid(period);
+        if wrapped >= period {
+            0.0
+        } else {
+            wrapped
+        }
+    }
+
+    #[test]
+    fn wrapping_within_a_period_of_the_range_is_rem_euclid_bit_for_bit() {
+        let tiny = f64::MIN_POSITIVE * f64::EPSILON;
+        let edges = [0.0, -0.0, tiny, -tiny, -1e-17, P, -P, 2.0 * P, -2.0 * P, P * (1.0 - f64::EPSILON), 3.0 * P];
+        let edges = edges.into_iter().flat_map(|x| [x, x.next_up(), x.next_down()]);
+        for period in [P, 1.0, 0.3] {
+            for x in edges.clone().chain((-4000..4000).map(|k| k as f64 * 1.37e-3 * period)) {
+                let (fast, slow) = (wrap_phase(x, period), wrap_by_rem_euclid(x, period));
+                assert_eq!(fast.to_bits(), slow.to_bits(), "x = {x:e}, period {period}");
+                assert!((0.0..period).contains(&fast), "x = {x:e}");
+            }
+        }
+    }
+
+    proptest! {
+        #[test]
+        fn wrapping_any_phase_is_rem_euclid_bit_for_bit(x in -20.0..20.0f64) {
+            prop_assert_eq!(wrap_phase(x, P).to_bits(), wrap_by_rem_euclid(x, P).to_bits());
+        }
     }
 
     #[test]

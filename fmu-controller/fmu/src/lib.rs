@@ -339,9 +339,10 @@ impl FmuModel for ControllerFmu {
     const MODEL_NAME: &'static str = "Exoskeleton impedance controller";
     const DESCRIPTION: &'static str =
         "Phase-dependent impedance control of hips, knees and ankles: coupled leg oscillators, periodic monotone pchip curves, tau = -[k (theta - theta_ref) + b (dtheta - dtheta_ref)]";
-    /// 2: the CPG's curve lanes in one buffer (`CurveLanes { n, data, hint }`), where layout 1
-    /// had one vector per lane array.
-    const STATE_LAYOUT: u32 = 2;
+    /// 3: both legs' curve lanes, their phases and signals in one buffer (`CurveLanes {
+    /// curves, n, data, hint }`). Layout 2 had one such buffer a leg and the signals apart,
+    /// layout 1 one vector per lane array.
+    const STATE_LAYOUT: u32 = 3;
 
     fn variables() -> &'static [Variable<Self>] {
         static TABLE: OnceLock<Vec<Variable<ControllerFmu>>> = OnceLock::new();

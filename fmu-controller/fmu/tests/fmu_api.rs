@@ -319,8 +319,9 @@ fn fmu_state_round_trip_repeats_a_step_exactly() {
     assert_eq!(unsafe { fmi2FreeFMUstate(fmu.c, &mut state) }, fmi2OK);
 }
 
-/// The controller's state layout changed (its lanes in one buffer): a state serialized by a
-/// build of layout 1 is refused, one of this build is read back.
+/// The controller's state layout changed (its lanes in one buffer in layout 2, both legs' in
+/// one in layout 3): a state serialized by a build of an older layout is refused, one of this
+/// build is read back.
 #[test]
 fn serialized_states_carry_the_controller_state_layout() {
     let fmu = Fmu::new();
@@ -336,7 +337,7 @@ fn serialized_states_carry_the_controller_state_layout() {
         assert_eq!(fmi2FreeFMUstate(fmu.c, &mut state), fmi2OK);
         String::from_utf8(bytes).expect("a serialized state is JSON after an ASCII prefix")
     };
-    assert!(bytes.contains("\"state_layout\":2"), "{}", &bytes[..bytes.len().min(200)]);
+    assert!(bytes.contains("\"state_layout\":3"), "{}", &bytes[..bytes.len().min(200)]);
     let read_back = |bytes: &str| {
         let mut restored: fmi2FMUstate = ptr::null_mut();
         let status =
@@ -347,7 +348,9 @@ fn serialized_states_carry_the_controller_state_layout() {
         status
     };
     assert_eq!(read_back(&bytes), fmi2OK);
-    assert_eq!(read_back(&bytes.replace("\"state_layout\":2", "\"state_layout\":1")), fmi2Error);
+    for older in ["\"state_layout\":1", "\"state_layout\":2"] {
+        assert_eq!(read_back(&bytes.replace("\"state_layout\":3", older)), fmi2Error, "{older}");
+    }
 }
 
 #[test]
