@@ -231,8 +231,50 @@ pub const RK4_STABLE_RATE_STEP: f64 = 2.0;
 const CURVE_COUNT: usize = Joint::ALL.len() * 3;
 
 /// Index of the curve of (`joint`, `curve`) inside the CPG.
+///
+/// By joint, then by quantity. Ordered by quantity instead, each quantity's three joints
+/// would be neighbouring lanes, read in pairs by [`Controller::write_set_points`]; but some
+/// pairs then straddle two of the 4-lane blocks the step has just stored, which a CPU cannot
+/// forward from its store buffer (the likely cause): the exchange (set, get, step) took
+/// 112-116 ns against 89 ns in this order, with 14 instructions fewer (Zen 2, 2026-12-18).
 const fn curve_index(joint: Joint, curve: Curve) -> usize {
     joint.index() * 3 + curve.index()
+}
+
+/// The set-points of all six joints, one array a quantity in [`JOINT_NAMES`] order, with the
+/// gains clamped at zero: what the torques are computed from, laid out as the controller
+/// FMU's set-point outputs (`repr(C)`), so that it writes them in place.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[repr(C)]
+pub struct SetPoints {
+    /// Reference angles θ_ref (rad).
+    pub theta_ref: [f64; JOINT_COUNT],
+    /// Reference angular velocities θ̇_ref (rad/s).
+    pub theta_ref_rate: [f64; JOINT_COUNT],
+    /// Stiffnesses k ≥ 0 (N·m/rad).
+    pub stiffness: [f64; JOINT_COUNT],
+    /// Dampings b ≥ 0 (N·m·s/rad).
+    pub damping: [f64; JOINT_COUNT],
+}
+
+impl SetPoints {
+    /// The set-point of the joint in `slot` ([`JOINT_NAMES`] order).
+    #[inline]
+    pub fn joint(&self, slot: usize) -> JointReference {
+        JointReference {
+            theta_ref: self.theta_ref[slot],
+            theta_ref_rate: self.theta_ref_rate[slot],
+            stiffness: self.stiffness[slot],
+            damping: self.damping[slot],
+        }
+    }
+
+    /// Exoskeleton torques (N·m) for joint `angles` (rad) and `velocities` (rad/s), all in
+    /// [`JOINT_NAMES`] order: the impedance law of each joint's set-point.
+    #[inline]
+    pub fn torques(&self, angles: &[f64; JOINT_COUNT], velocities: &[f64; JOINT_COUNT]) -> [f64; JOINT_COUNT] {
+        std::array::from_fn(|slot| self.joint(slot).torque(angles[slot], velocities[slot]))
+    }
 }
 
 /// The running controller: CPG state and precomputed curves.
@@ -297,24 +339,42 @@ impl Controller {
         self.cpg.curve(curve_index(joint, curve))
     }
 
-    /// The present set-points of all six joints ([`JOINT_NAMES`] order), gains clamped at 0.
-    pub fn references(&self) -> [JointReference; JOINT_COUNT] {
+    /// The present set-points of all six joints, gains clamped at 0.
+    pub fn set_points(&self) -> SetPoints {
+        let mut set_points = SetPoints::default();
+        self.write_set_points(&mut set_points);
+        set_points
+    }
+
+    /// Writes the present set-points into `out`: [`Self::set_points`] for a caller that keeps
+    /// them in place (the FMU's outputs).
+    #[inline]
+    pub fn write_set_points(&self, out: &mut SetPoints) {
         let rates = self.cpg.phase_rates();
-        let mut references = [JointReference::default(); JOINT_COUNT];
         for leg in Leg::ALL {
             // Cut to the curve count, so that the reads below need no bounds check each.
             let now = self.cpg.leg_now(leg, rates[leg.index()]).first(CURVE_COUNT);
             for joint in Joint::ALL {
+                let slot = joint_slot(leg, joint);
                 let (theta_ref, theta_ref_rate) = now.signal_and_rate(curve_index(joint, Curve::ThetaRef));
-                references[joint_slot(leg, joint)] = JointReference::new(
+                let gains = JointReference::new(
                     theta_ref,
                     theta_ref_rate,
                     now.signal(curve_index(joint, Curve::Stiffness)),
                     now.signal(curve_index(joint, Curve::Damping)),
                 );
+                out.theta_ref[slot] = gains.theta_ref;
+                out.theta_ref_rate[slot] = gains.theta_ref_rate;
+                out.stiffness[slot] = gains.stiffness;
+                out.damping[slot] = gains.damping;
             }
         }
-        references
+    }
+
+    /// The present set-points of all six joints ([`JOINT_NAMES`] order), gains clamped at 0.
+    pub fn references(&self) -> [JointReference; JOINT_COUNT] {
+        let set_points = self.set_points();
+        std::array::from_fn(|slot| set_points.joint(slot))
     }
 
     /// Exoskeleton torques (N·m) for joint `angles` (rad) and `velocities` (rad/s), all in
@@ -324,8 +384,7 @@ impl Controller {
         angles: &[f64; JOINT_COUNT],
         velocities: &[f64; JOINT_COUNT],
     ) -> [f64; JOINT_COUNT] {
-        let references = self.references();
-        std::array::from_fn(|slot| references[slot].torque(angles[slot], velocities[slot]))
+        self.set_points().torques(angles, velocities)
     }
 }
 

@@ -31,10 +31,9 @@ use std::sync::OnceLock;
 
 use fmi_export::{field, Causality, DefaultExperiment, Field, FmuModel, ModelError, Variability, Variable};
 use fmu_controller::cpg::{Integrator, Leg};
-use fmu_controller::impedance::JointReference;
 use fmu_controller::params::{self, ControllerParams, Joint, ParameterId, PARAMETER_COUNT};
 use fmu_controller::{
-    limits, Controller, ControllerConfig, CpgSettings, StandingPosture, JOINT_COUNT, JOINT_NAMES,
+    limits, Controller, ControllerConfig, CpgSettings, SetPoints, StandingPosture, JOINT_COUNT, JOINT_NAMES,
 };
 use serde::{Deserialize, Serialize};
 
@@ -66,10 +65,8 @@ pub struct ControllerFmu {
     torque: [f64; JOINT_COUNT],
     /// `[phase_l, phase_r]` (rad), output.
     phase: [f64; 2],
-    theta_ref: [f64; JOINT_COUNT],
-    theta_ref_rate: [f64; JOINT_COUNT],
-    stiffness: [f64; JOINT_COUNT],
-    damping: [f64; JOINT_COUNT],
+    /// The joints' set-points (outputs), which the torques are computed from.
+    set_points: SetPoints,
     /// Whether the set-point outputs and phases above hold the controller's present state.
     /// A step clears it and leaves them to the next read (`OUTPUTS_UPDATED_ON_READ`): the
     /// master sets new angles before it reads the torques, so outputs written by the step
@@ -119,21 +116,11 @@ impl ControllerFmu {
             .map_err(|error| ModelError::InvalidParameter(error.to_string()))
     }
 
-    /// Writes every output from `controller` and the present inputs.
+    /// Writes the set-point outputs and phases from `controller`, then the torques from the
+    /// present inputs.
     fn write_outputs(&mut self, controller: &Controller) {
-        let (references, phases) = set_points(controller);
-        self.write_references(&references, phases);
-    }
-
-    /// Writes the set-point outputs and phases, then the torques from the present inputs.
-    fn write_references(&mut self, references: &[JointReference; JOINT_COUNT], phases: [f64; 2]) {
-        for (slot, reference) in references.iter().enumerate() {
-            self.theta_ref[slot] = reference.theta_ref;
-            self.theta_ref_rate[slot] = reference.theta_ref_rate;
-            self.stiffness[slot] = reference.stiffness;
-            self.damping[slot] = reference.damping;
-        }
-        self.phase = phases;
+        controller.write_set_points(&mut self.set_points);
+        self.phase = Leg::ALL.map(|leg| controller.phase(leg));
         self.references_current = true;
         self.write_torques();
     }
@@ -141,24 +128,10 @@ impl ControllerFmu {
     /// Recomputes the torques from the present inputs and the set-point outputs, which hold
     /// the controller's references at the present time (written by the first read after a
     /// step). This is all a change of inputs needs: the CPG does not depend on them. Bit for
-    /// bit what [`Controller::torques`] gives, since it applies the same impedance law to the
-    /// same (already clamped) references.
+    /// bit what [`Controller::torques`] gives: the same impedance law on the same set-points.
     fn write_torques(&mut self) {
-        for slot in 0..JOINT_COUNT {
-            let reference = JointReference {
-                theta_ref: self.theta_ref[slot],
-                theta_ref_rate: self.theta_ref_rate[slot],
-                stiffness: self.stiffness[slot],
-                damping: self.damping[slot],
-            };
-            self.torque[slot] = reference.torque(self.angle[slot], self.velocity[slot]);
-        }
+        self.torque = self.set_points.torques(&self.angle, &self.velocity);
     }
-}
-
-/// The joints' set-points and both legs' phases of `controller` now.
-fn set_points(controller: &Controller) -> ([JointReference; JOINT_COUNT], [f64; 2]) {
-    (controller.references(), Leg::ALL.map(|leg| controller.phase(leg)))
 }
 
 fn real_parameter(
@@ -309,16 +282,16 @@ fn build_table() -> Vec<Variable<ControllerFmu>> {
     }
     for (slot, joint) in JOINT_NAMES.iter().enumerate() {
         table.extend([
-            output(format!("{joint}.theta_ref"), field!(ControllerFmu, theta_ref[slot]))
+            output(format!("{joint}.theta_ref"), field!(ControllerFmu, set_points.theta_ref[slot]))
             .description("filtered reference angle")
             .unit("rad"),
-            output(format!("{joint}.theta_ref_rate"), field!(ControllerFmu, theta_ref_rate[slot]))
+            output(format!("{joint}.theta_ref_rate"), field!(ControllerFmu, set_points.theta_ref_rate[slot]))
             .description("reference angular velocity (right-hand side of Eq. 6)")
             .unit("rad/s"),
-            output(format!("{joint}.stiffness"), field!(ControllerFmu, stiffness[slot]))
+            output(format!("{joint}.stiffness"), field!(ControllerFmu, set_points.stiffness[slot]))
             .description("filtered stiffness, never negative")
             .unit("N.m/rad"),
-            output(format!("{joint}.damping"), field!(ControllerFmu, damping[slot]))
+            output(format!("{joint}.damping"), field!(ControllerFmu, set_points.damping[slot]))
                 .description("filtered damping, never negative")
                 .unit("N.m.s/rad"),
         ]);
@@ -372,10 +345,7 @@ impl FmuModel for ControllerFmu {
             velocity: [0.0; JOINT_COUNT],
             torque: [0.0; JOINT_COUNT],
             phase: [0.0; 2],
-            theta_ref: [0.0; JOINT_COUNT],
-            theta_ref_rate: [0.0; JOINT_COUNT],
-            stiffness: [0.0; JOINT_COUNT],
-            damping: [0.0; JOINT_COUNT],
+            set_points: SetPoints::default(),
             references_current: false,
             controller: None,
         }
@@ -392,11 +362,13 @@ impl FmuModel for ControllerFmu {
 
     fn update_outputs(&mut self) {
         match &self.controller {
-            // After a step: set-points, phases and torques.
+            // After a step: set-points, phases and torques (`write_outputs`, written out
+            // here since it would borrow the controller beside the fields it writes).
             Some(controller) if !self.references_current => {
-                // `write_outputs` would borrow `self` twice: the set-points first, then write.
-                let (references, phases) = set_points(controller);
-                self.write_references(&references, phases);
+                controller.write_set_points(&mut self.set_points);
+                self.phase = Leg::ALL.map(|leg| controller.phase(leg));
+                self.references_current = true;
+                self.write_torques();
             }
             // After a set: only the inputs can have changed (parameters are fixed).
             Some(_) => self.write_torques(),
@@ -461,13 +433,13 @@ mod tests {
         let mut fmu = ControllerFmu::new();
         // What the layer does before the first get (its outputs start stale).
         fmu.update_outputs();
-        assert_eq!(fmu.stiffness, [100.0; JOINT_COUNT]);
+        assert_eq!(fmu.set_points.stiffness, [100.0; JOINT_COUNT]);
         assert_eq!(fmu.phase, [0.0, std::f64::consts::PI]);
         fmu.standing.theta_ref[1] = -0.3;
         fmu.angle[1] = -0.5;
         fmu.update_outputs();
-        assert_eq!(fmu.theta_ref[1], -0.3);
-        assert_eq!(fmu.theta_ref[4], -0.3);
+        assert_eq!(fmu.set_points.theta_ref[1], -0.3);
+        assert_eq!(fmu.set_points.theta_ref[4], -0.3);
         assert!(fmu.controller.is_none());
         // Knee bent beyond its reference: the exoskeleton straightens it (positive torque).
         assert!(fmu.torque[1] > 0.0);
