@@ -556,6 +556,19 @@ fn settled(x: f64) -> f64 {
     }
 }
 
+/// `atan(x)`, without calling it where it is `x` itself: below 1e-8 the rest of its series,
+/// `−x³/3 + …`, is less than half an ulp of `x`, so a correctly rounded `atan` returns `x`.
+/// That is where a locked CPG spends its run (`cot(ψ/2)` decays from 6e-17 for the default
+/// start half a cycle apart), and it saves the call: 42 of the step's instructions.
+#[inline(always)]
+fn atan_of_small(x: f64) -> f64 {
+    if x.abs() < 1e-8 {
+        x
+    } else {
+        x.atan()
+    }
+}
+
 /// `cot(ψ/2)` of a phase difference `ψ ∈ [0, 2π)`: +∞ at ψ = 0, 0 at ψ = π.
 fn half_cotangent(difference: f64) -> f64 {
     let half = 0.5 * difference;
@@ -824,7 +837,7 @@ impl Cpg {
             self.lock_cotangent = settled(self.lock_cotangent * decay.lock);
         }
         // ψ/2 = acot(q) = π/2 − atan(q) ∈ (0, π), so ψ = π − 2·atan(q).
-        let new_difference = PI - 2.0 * self.lock_cotangent.atan();
+        let new_difference = PI - 2.0 * atan_of_small(self.lock_cotangent);
         let [left, right] = self.phases;
         // The signed change of ψ, taken the short way round: the wrapped phases and
         // cot(ψ/2) may disagree by rounding about which side of ψ = 0 the difference lies.
@@ -1270,6 +1283,26 @@ mod tests {
                     }
                 }
             }
+        }
+    }
+
+    /// The shortcut is the library's `atan`, bit for bit, over every scale up to its bound.
+    #[test]
+    fn atan_of_small_is_atan_bit_for_bit() {
+        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+        for exponent in -330..=-8 {
+            for _ in 0..2000 {
+                seed ^= seed << 13;
+                seed ^= seed >> 7;
+                seed ^= seed << 17;
+                let mantissa = 1.0 + (seed >> 12) as f64 / (1u64 << 52) as f64;
+                let sign = if seed & 1 == 0 { 1.0 } else { -1.0 };
+                let x = sign * mantissa * 10f64.powi(exponent);
+                assert_eq!(atan_of_small(x).to_bits(), x.atan().to_bits(), "x = {x:e}");
+            }
+        }
+        for x in [0.0, -0.0, 1e-8, -1e-8, 1e-8f64.next_down(), 0.5, f64::INFINITY, f64::MIN_POSITIVE / 3.0] {
+            assert_eq!(atan_of_small(x).to_bits(), x.atan().to_bits(), "x = {x:e}");
         }
     }
 
