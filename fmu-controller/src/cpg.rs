@@ -137,7 +137,11 @@ pub enum CpgError {
 }
 
 /// The oscillators, the shared curves and each leg's filtered signals.
+///
+/// Read back from a serialized state through [`CpgFields`], which checks that the lanes fit
+/// the curves.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "CpgFields")]
 pub struct Cpg {
     oscillators: PhaseOscillators,
     /// Filter convergence factor c (1/s).
@@ -155,12 +159,101 @@ pub struct Cpg {
     /// `cot(ψ/2)` of the phase difference `ψ = φ_R − φ_L ∈ [0, 2π)`, the quantity the locking
     /// flow simply scales: `cot(ψ(t)/2) = cot(ψ(0)/2)·e^{−2Kt}` (+∞ at the in-phase state).
     /// Carried by the exact flow so that a step needs one `atan` and no other trigonometry.
+    #[serde(with = "non_finite_as_text")]
     lock_cotangent: f64,
     /// The decay factors of the last few step sizes, reused while the master keeps its step.
     decay: DecayCache,
     /// RK4's stage buffers, kept between steps so that a step allocates nothing.
     #[serde(skip)]
     rk4_work: Rk4Scratch,
+}
+
+/// The fields of a serialized [`Cpg`], checked before they become one.
+#[derive(Deserialize)]
+struct CpgFields {
+    oscillators: PhaseOscillators,
+    convergence: f64,
+    integrator: Integrator,
+    curves: Vec<PeriodicPchip>,
+    phases: [f64; 2],
+    lanes: CurveLanes,
+    rates_now: [f64; 2],
+    #[serde(with = "non_finite_as_text")]
+    lock_cotangent: f64,
+    decay: DecayCache,
+}
+
+impl TryFrom<CpgFields> for Cpg {
+    type Error = String;
+
+    /// Refuses lanes that do not fit the curves: every step indexes them by the curve count.
+    fn try_from(f: CpgFields) -> Result<Self, String> {
+        let lanes = &f.lanes;
+        let n = (2 * lanes.curves).div_ceil(LANE_BLOCK) * LANE_BLOCK;
+        if lanes.curves != f.curves.len() {
+            return Err(format!("the lanes are for {} curves a leg, the CPG has {}", lanes.curves, f.curves.len()));
+        }
+        if lanes.n != n || lanes.data.len() != Lane::COUNT * n {
+            return Err(format!(
+                "{} lanes with {} lane values do not fit {} curves a leg ({n} lanes, {} values)",
+                lanes.n,
+                lanes.data.len(),
+                lanes.curves,
+                Lane::COUNT * n
+            ));
+        }
+        if lanes.hint.len() != 2 * lanes.curves {
+            return Err(format!("{} window hints for {} curve lanes", lanes.hint.len(), 2 * lanes.curves));
+        }
+        Ok(Cpg {
+            oscillators: f.oscillators,
+            convergence: f.convergence,
+            integrator: f.integrator,
+            curves: f.curves,
+            phases: f.phases,
+            lanes: f.lanes,
+            rates_now: f.rates_now,
+            lock_cotangent: f.lock_cotangent,
+            decay: f.decay,
+            rk4_work: Rk4Scratch::default(),
+        })
+    }
+}
+
+/// Serde for an `f64` that may be infinite (`cot(ψ/2)` at the in-phase state): JSON, which
+/// FMU states are written in, has no number for ±∞ or NaN, and `serde_json` writes them as
+/// `null`, which it then cannot read back. These are written as the strings `"inf"`, `"-inf"`
+/// and `"NaN"` instead; finite values stay numbers.
+mod non_finite_as_text {
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(value: &f64, serializer: S) -> Result<S::Ok, S::Error> {
+        match *value {
+            v if v.is_finite() => serializer.serialize_f64(v),
+            v if v.is_nan() => serializer.serialize_str("NaN"),
+            v if v > 0.0 => serializer.serialize_str("inf"),
+            _ => serializer.serialize_str("-inf"),
+        }
+    }
+
+    #[derive(Deserialize)]
+    #[serde(untagged)]
+    enum NumberOrText {
+        Number(f64),
+        Text(String),
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(deserializer: D) -> Result<f64, D::Error> {
+        match NumberOrText::deserialize(deserializer)? {
+            NumberOrText::Number(v) => Ok(v),
+            NumberOrText::Text(text) => match text.as_str() {
+                "inf" => Ok(f64::INFINITY),
+                "-inf" => Ok(f64::NEG_INFINITY),
+                "NaN" => Ok(f64::NAN),
+                other => Err(serde::de::Error::custom(format!("`{other}` is not a number, \"inf\", \"-inf\" or \"NaN\""))),
+            },
+        }
+    }
 }
 
 /// Scratch space of [`Cpg::step`] under RK4: the state being integrated (copied out of the
@@ -1155,6 +1248,48 @@ mod tests {
             }
         }
         assert_eq!([cpg.signal(Leg::Left, 0), cpg.signal(Leg::Right, 0)], [0.0, 0.0]);
+    }
+
+    /// A CPG survives a JSON round trip (an FMU state) bit for bit, also at the in-phase
+    /// start, where `cot(ψ/2)` is +∞, which JSON has no number for.
+    #[test]
+    fn json_round_trip_keeps_every_state_including_the_in_phase_one() {
+        for start in [[0.4, 2.0], [1.0, 1.0]] {
+            let mut cpg = cpg(Integrator::ExactFlow, start);
+            for _ in 0..3 {
+                let json = serde_json::to_string(&cpg).unwrap();
+                let back: Cpg = serde_json::from_str(&json).unwrap_or_else(|e| panic!("{start:?}: {e}\n{json}"));
+                assert_eq!(back, cpg, "{start:?}");
+                assert_eq!(back.lock_cotangent.to_bits(), cpg.lock_cotangent.to_bits());
+                cpg.step(0.37);
+            }
+        }
+    }
+
+    /// A state whose lanes do not fit its curves (a damaged or hand-edited FMU state) is
+    /// refused when it is read, with the reason, instead of failing at the next step.
+    #[test]
+    fn inconsistent_lanes_are_refused_when_read() {
+        let cpg = cpg(Integrator::ExactFlow, [0.4, 2.0]);
+        let json: serde_json::Value = serde_json::to_value(&cpg).unwrap();
+        let damage = |edit: &dyn Fn(&mut serde_json::Value)| {
+            let mut bad = json.clone();
+            edit(&mut bad);
+            serde_json::from_value::<Cpg>(bad).unwrap_err().to_string()
+        };
+        let shorter = damage(&|v| {
+            v["lanes"]["data"].as_array_mut().unwrap().pop();
+        });
+        assert!(shorter.contains("lane"), "{shorter}");
+        let fewer_curves = damage(&|v| {
+            v["curves"].as_array_mut().unwrap().pop();
+        });
+        assert!(fewer_curves.contains("curve"), "{fewer_curves}");
+        let hints = damage(&|v| {
+            v["lanes"]["hint"].as_array_mut().unwrap().push(0.into());
+        });
+        assert!(hints.contains("hint"), "{hints}");
+        assert_eq!(serde_json::from_value::<Cpg>(json).unwrap(), cpg);
     }
 
     #[test]

@@ -312,9 +312,9 @@ impl FmuModel for ControllerFmu {
     const MODEL_NAME: &'static str = "Exoskeleton impedance controller";
     const DESCRIPTION: &'static str =
         "Phase-dependent impedance control of hips, knees and ankles: coupled leg oscillators, periodic monotone pchip curves, tau = -[k (theta - theta_ref) + b (dtheta - dtheta_ref)]";
-    /// 3: both legs' curve lanes, their phases and signals in one buffer (`CurveLanes {
-    /// curves, n, data, hint }`). Layout 2 had one such buffer a leg and the signals apart,
-    /// layout 1 one vector per lane array.
+    /// 3: both legs' curve lanes and their signals in one buffer (`CurveLanes { curves, n,
+    /// data, hint, common_window }`) and the set-points as one struct (`SetPoints`). Layout 2
+    /// had one lane buffer a leg and the signals apart, layout 1 one vector per lane array.
     const STATE_LAYOUT: u32 = 3;
 
     fn variables() -> &'static [Variable<Self>] {

@@ -8,7 +8,7 @@ use common::{integer_vr, per_joint, real_vr, Fmu};
 use std::ptr;
 
 use controller::{
-    fmi2DeSerializeFMUstate, fmi2FreeFMUstate, fmi2GetFMUstate, fmi2SerializeFMUstate, fmi2SerializedFMUstateSize,
+    fmi2FreeFMUstate, fmi2GetFMUstate,
     fmi2SetFMUstate, fmi2SetInteger, ControllerFmu,
 };
 use fmi_export::types::fmi2Status::{fmi2Error, fmi2OK};
@@ -327,30 +327,34 @@ fn serialized_states_carry_the_controller_state_layout() {
     let fmu = Fmu::new();
     assert_eq!(fmu.exit_initialization(), fmi2OK);
     fmu.step(0.0, 1e-3);
-    let mut state: fmi2FMUstate = ptr::null_mut();
-    let mut size = 0usize;
-    let bytes = unsafe {
-        assert_eq!(fmi2GetFMUstate(fmu.c, &mut state), fmi2OK);
-        assert_eq!(fmi2SerializedFMUstateSize(fmu.c, state, &mut size), fmi2OK);
-        let mut bytes = vec![0u8; size];
-        assert_eq!(fmi2SerializeFMUstate(fmu.c, state, bytes.as_mut_ptr() as *mut fmi2Byte, size), fmi2OK);
-        assert_eq!(fmi2FreeFMUstate(fmu.c, &mut state), fmi2OK);
-        String::from_utf8(bytes).expect("a serialized state is JSON after an ASCII prefix")
-    };
+    let bytes = fmu.serialized_state();
     assert!(bytes.contains("\"state_layout\":3"), "{}", &bytes[..bytes.len().min(200)]);
-    let read_back = |bytes: &str| {
-        let mut restored: fmi2FMUstate = ptr::null_mut();
-        let status =
-            unsafe { fmi2DeSerializeFMUstate(fmu.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut restored) };
-        if !restored.is_null() {
-            assert_eq!(unsafe { fmi2FreeFMUstate(fmu.c, &mut restored) }, fmi2OK);
-        }
-        status
-    };
-    assert_eq!(read_back(&bytes), fmi2OK);
+    assert_eq!(fmu.read_back(&bytes), fmi2OK);
     for older in ["\"state_layout\":1", "\"state_layout\":2"] {
-        assert_eq!(read_back(&bytes.replace("\"state_layout\":3", older)), fmi2Error, "{older}");
+        assert_eq!(fmu.read_back(&bytes.replace("\"state_layout\":3", older)), fmi2Error, "{older}");
     }
+}
+
+/// Legs started in phase (the unstable equilibrium, `cot(ψ/2)` = +∞, which JSON has no
+/// number for) give a state that reads back; a state whose curve lanes were cut short is
+/// refused when it is read (an error, as FMI has the instance then in its Error state),
+/// rather than accepted and failing at a later step.
+#[test]
+fn in_phase_states_read_back_and_damaged_ones_are_refused() {
+    let fmu = Fmu::new();
+    for phase in ["cpg.phase_l0", "cpg.phase_r0"] {
+        assert_eq!(fmu.set(&[real_vr(phase)], &[1.0]), fmi2OK);
+    }
+    assert_eq!(fmu.exit_initialization(), fmi2OK);
+    fmu.step(0.0, 1e-3);
+    let phases = fmu.get(&[real_vr("phase_l"), real_vr("phase_r")]);
+    assert_eq!(phases[0], phases[1], "in phase stays in phase");
+    let bytes = fmu.serialized_state();
+    assert_eq!(fmu.read_back(&bytes), fmi2OK, "{bytes}");
+    let data = bytes.find("\"data\":[").expect("the lanes' buffer") + "\"data\":[".len();
+    let first_value = bytes[data..].find(',').expect("more than one lane value") + data + 1;
+    let damaged = format!("{}{}", &bytes[..data], &bytes[first_value..]);
+    assert_eq!(fmu.read_back(&damaged), fmi2Error);
 }
 
 #[test]

@@ -8,8 +8,10 @@ use std::ffi::CString;
 use std::ptr;
 
 use controller::{
-    fmi2DoStep, fmi2EnterInitializationMode, fmi2ExitInitializationMode, fmi2FreeInstance,
-    fmi2GetReal, fmi2Instantiate, fmi2SetInteger, fmi2SetReal, fmi2SetupExperiment, ControllerFmu,
+    fmi2DeSerializeFMUstate, fmi2DoStep, fmi2EnterInitializationMode, fmi2ExitInitializationMode,
+    fmi2FreeFMUstate, fmi2FreeInstance, fmi2GetFMUstate, fmi2GetReal, fmi2Instantiate,
+    fmi2SerializeFMUstate, fmi2SerializedFMUstateSize, fmi2SetInteger, fmi2SetReal,
+    fmi2SetupExperiment, ControllerFmu,
 };
 use fmi_export::types::fmi2Status::fmi2OK;
 use fmi_export::types::*;
@@ -136,6 +138,31 @@ impl Fmu {
 
     pub fn step(&self, t: f64, h: f64) {
         assert_eq!(unsafe { fmi2DoStep(self.c, t, h, fmi2True) }, fmi2OK);
+    }
+
+    /// The present FMU state, serialized: JSON after an ASCII prefix.
+    pub fn serialized_state(&self) -> String {
+        let mut state: fmi2FMUstate = ptr::null_mut();
+        let mut size = 0usize;
+        unsafe {
+            assert_eq!(fmi2GetFMUstate(self.c, &mut state), fmi2OK);
+            assert_eq!(fmi2SerializedFMUstateSize(self.c, state, &mut size), fmi2OK);
+            let mut bytes = vec![0u8; size];
+            assert_eq!(fmi2SerializeFMUstate(self.c, state, bytes.as_mut_ptr() as *mut fmi2Byte, size), fmi2OK);
+            assert_eq!(fmi2FreeFMUstate(self.c, &mut state), fmi2OK);
+            String::from_utf8(bytes).expect("a serialized state is JSON after an ASCII prefix")
+        }
+    }
+
+    /// `fmi2DeSerializeFMUstate` of `bytes`; the state it made, if any, is freed again.
+    pub fn read_back(&self, bytes: &str) -> fmi2Status {
+        let mut restored: fmi2FMUstate = ptr::null_mut();
+        let status =
+            unsafe { fmi2DeSerializeFMUstate(self.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut restored) };
+        if !restored.is_null() {
+            assert_eq!(unsafe { fmi2FreeFMUstate(self.c, &mut restored) }, fmi2OK);
+        }
+        status
     }
 }
 
