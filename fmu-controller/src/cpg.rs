@@ -186,7 +186,9 @@ struct CpgFields {
 impl TryFrom<CpgFields> for Cpg {
     type Error = String;
 
-    /// Refuses lanes that do not fit the curves: every step indexes them by the curve count.
+    /// Refuses lanes that do not fit the curves (every step indexes them by the curve count),
+    /// and rebuilds what the lanes derive from their shape and windows (each lane's side, each
+    /// leg's common window) rather than trust it.
     fn try_from(f: CpgFields) -> Result<Self, String> {
         let lanes = &f.lanes;
         let n = (2 * lanes.curves).div_ceil(LANE_BLOCK) * LANE_BLOCK;
@@ -205,13 +207,16 @@ impl TryFrom<CpgFields> for Cpg {
         if lanes.hint.len() != 2 * lanes.curves {
             return Err(format!("{} window hints for {} curve lanes", lanes.hint.len(), 2 * lanes.curves));
         }
+        let mut lanes = f.lanes;
+        lanes.set_sides();
+        (0..2).for_each(|leg| lanes.refresh_common_window(leg));
         Ok(Cpg {
             oscillators: f.oscillators,
             convergence: f.convergence,
             integrator: f.integrator,
             curves: f.curves,
             phases: f.phases,
-            lanes: f.lanes,
+            lanes,
             rates_now: f.rates_now,
             lock_cotangent: f.lock_cotangent,
             decay: f.decay,
@@ -378,9 +383,7 @@ impl CurveLanes {
             hint: vec![0; 2 * curves],
             common_window: [(0.0, 0.0); 2],
         };
-        for lane in curves..n {
-            lanes.set(Lane::Side, lane, 1.0);
-        }
+        lanes.set_sides();
         for lane in 2 * curves..n {
             lanes.set(Lane::From, lane, f64::MIN);
             lanes.set(Lane::End, lane, f64::MAX);
@@ -414,6 +417,13 @@ impl CurveLanes {
     #[inline]
     fn set(&mut self, lane: Lane, index: usize, value: f64) {
         self.data[lane as usize * self.n + index] = value;
+    }
+
+    /// Sets [`Lane::Side`]: 0 for the left leg's lanes, 1 for the others.
+    fn set_sides(&mut self) {
+        for lane in 0..self.n {
+            self.set(Lane::Side, lane, if lane < self.curves { 0.0 } else { 1.0 });
+        }
     }
 
     /// Whether every lane's window holds its leg's phase in `phases`.
@@ -1289,6 +1299,11 @@ mod tests {
             v["lanes"]["hint"].as_array_mut().unwrap().push(0.into());
         });
         assert!(hints.contains("hint"), "{hints}");
+        // What the lanes derive (sides, common windows) is rebuilt, not trusted.
+        let mut derived = json.clone();
+        derived["lanes"]["common_window"] = serde_json::json!([[0.0, 7.0], [0.0, 7.0]]);
+        derived["lanes"]["data"][0] = 1.0.into();
+        assert_eq!(serde_json::from_value::<Cpg>(derived).unwrap(), cpg);
         assert_eq!(serde_json::from_value::<Cpg>(json).unwrap(), cpg);
     }
 
