@@ -186,15 +186,21 @@ struct CpgFields {
 impl TryFrom<CpgFields> for Cpg {
     type Error = String;
 
-    /// Refuses lanes that do not fit the curves (every step indexes them by the curve count),
-    /// and rebuilds what the lanes derive from their shape and windows (each lane's side, each
-    /// leg's common window) rather than trust it.
+    /// Refuses settings a step cannot run with and lanes that do not fit the curves (every
+    /// step indexes them by the curve count), and rebuilds what the lanes copy or derive from
+    /// the curves and their shape (each lane's side and window coefficients, the padding, each
+    /// leg's common window) rather than trust it: only the signals, the curve values and
+    /// slopes at the present phases, and the window hints are state.
     fn try_from(f: CpgFields) -> Result<Self, String> {
+        check_settings(&f.oscillators, f.convergence, f.integrator).map_err(|e| e.to_string())?;
+        if !(f.phases.iter().chain(&f.rates_now).all(|x| x.is_finite()) && f.phases.iter().all(|p| (0.0..TAU).contains(p))) {
+            return Err(format!("phases {:?} and rates {:?} must be finite, the phases in [0, 2π)", f.phases, f.rates_now));
+        }
         let lanes = &f.lanes;
-        let n = (2 * lanes.curves).div_ceil(LANE_BLOCK) * LANE_BLOCK;
         if lanes.curves != f.curves.len() {
             return Err(format!("the lanes are for {} curves a leg, the CPG has {}", lanes.curves, f.curves.len()));
         }
+        let n = (2 * lanes.curves).div_ceil(LANE_BLOCK) * LANE_BLOCK;
         if lanes.n != n || lanes.data.len() != Lane::COUNT * n {
             return Err(format!(
                 "{} lanes with {} lane values do not fit {} curves a leg ({n} lanes, {} values)",
@@ -209,6 +215,17 @@ impl TryFrom<CpgFields> for Cpg {
         }
         let mut lanes = f.lanes;
         lanes.set_sides();
+        for lane in 0..2 * lanes.curves {
+            lanes.take_window(lane, &f.curves[lane % lanes.curves]);
+        }
+        for lane in 2 * lanes.curves..lanes.n {
+            for array in [Lane::Signal, Lane::Value, Lane::Slope, Lane::From, Lane::End, Lane::Origin]
+                .into_iter()
+                .chain([Lane::C0, Lane::C1, Lane::C2, Lane::C3, Lane::Lower, Lane::Upper])
+            {
+                lanes.set(array, lane, 0.0);
+            }
+        }
         (0..2).for_each(|leg| lanes.refresh_common_window(leg));
         Ok(Cpg {
             oscillators: f.oscillators,
@@ -313,9 +330,9 @@ impl std::fmt::Debug for Rk4Scratch {
 /// which the compiler vectorises. The lanes are padded to a whole number of [`LANE_BLOCK`]s,
 /// so the loop runs whole vectors only: the controller's 18 lanes (9 curves a leg) are 5
 /// blocks of 4, where one loop a leg ran two blocks and a scalar lane each, and paid its
-/// set-up twice. A padding lane has the widest finite window, `[f64::MIN, f64::MAX)` (a
-/// state is serialized as JSON, which has no infinities), and a zero cubic, clamp and signal,
-/// so it stays zero.
+/// set-up twice. A padding lane is all zeros and stays zero: the loop's update of a zero
+/// cubic, clamp and signal is zero; nothing else reads it (the window checks and the search
+/// run over the curve lanes only).
 ///
 /// A lane keeps its window while its leg's phase stays inside it. Rather than test every
 /// lane every step, each leg keeps the intersection of its lanes' windows ([`Self::holds`]):
@@ -384,10 +401,6 @@ impl CurveLanes {
             common_window: [(0.0, 0.0); 2],
         };
         lanes.set_sides();
-        for lane in 2 * curves..n {
-            lanes.set(Lane::From, lane, f64::MIN);
-            lanes.set(Lane::End, lane, f64::MAX);
-        }
         for leg in 0..2 {
             lanes.leg_mut(Lane::Signal, leg).copy_from_slice(initial_signals);
         }
@@ -716,6 +729,29 @@ impl<'a> LegNow<'a> {
     }
 }
 
+/// `Err` naming `name` unless `ok`.
+fn check(name: &'static str, value: f64, ok: bool, reason: &'static str) -> Result<(), CpgError> {
+    if ok {
+        Ok(())
+    } else {
+        Err(CpgError::InvalidSetting { name, value, reason })
+    }
+}
+
+/// The settings every step relies on: finite frequency, coupling K ≥ 0 (the exact flow's
+/// locking needs it), convergence c ≥ 0, and a positive RK4 step (a zero one would never end).
+fn check_settings(oscillators: &PhaseOscillators, convergence: f64, integrator: Integrator) -> Result<(), CpgError> {
+    let f = oscillators.frequency_hz;
+    check("frequency", f, f.is_finite(), "must be finite")?;
+    let k = oscillators.coupling;
+    check("coupling", k, k.is_finite() && k >= 0.0, "must be finite and ≥ 0 (anti-phase locking)")?;
+    check("convergence", convergence, convergence.is_finite() && convergence >= 0.0, "must be finite and ≥ 0")?;
+    if let Integrator::Rk4 { max_step } = integrator {
+        check("max_step", max_step, max_step.is_finite() && max_step > 0.0, "must be finite and > 0")?;
+    }
+    Ok(())
+}
+
 /// Scratch state of one RK4 evaluation: phases and per-leg signals.
 #[derive(Clone)]
 struct Rk4State {
@@ -734,40 +770,7 @@ impl Cpg {
         initial_phases: [f64; 2],
         initial_signals: &[f64],
     ) -> Result<Self, CpgError> {
-        let check = |name: &'static str, value: f64, ok: bool, reason: &'static str| {
-            if ok {
-                Ok(())
-            } else {
-                Err(CpgError::InvalidSetting {
-                    name,
-                    value,
-                    reason,
-                })
-            }
-        };
-        let f = oscillators.frequency_hz;
-        check("frequency", f, f.is_finite(), "must be finite")?;
-        let k = oscillators.coupling;
-        check(
-            "coupling",
-            k,
-            k.is_finite() && k >= 0.0,
-            "must be finite and ≥ 0 (anti-phase locking)",
-        )?;
-        check(
-            "convergence",
-            convergence,
-            convergence.is_finite() && convergence >= 0.0,
-            "must be finite and ≥ 0",
-        )?;
-        if let Integrator::Rk4 { max_step } = integrator {
-            check(
-                "max_step",
-                max_step,
-                max_step.is_finite() && max_step > 0.0,
-                "must be finite and > 0",
-            )?;
-        }
+        check_settings(&oscillators, convergence, integrator)?;
         for (name, phase) in [
             ("phase_l0", initial_phases[0]),
             ("phase_r0", initial_phases[1]),
@@ -883,7 +886,7 @@ impl Cpg {
         match self.integrator {
             // The closed-form flow maps finite signals to finite ones (y ← v + (y − v₀)·e^{−c·h},
             // v and v₀ curve values at finite phases, 0 < e^{−c·h} ≤ 1), and they start finite:
-            // finite phases and rates are enough, and cost four adds instead of twenty-two.
+            // finite phases and rates are enough, and cost four adds instead of one a lane more.
             Integrator::ExactFlow => phases.is_finite(),
             // A NaN or an infinity makes the sum non-finite (∞ − ∞ is NaN), so one sum checks
             // them all with one add per value; a sum of finite values overflows only past
@@ -1276,34 +1279,48 @@ mod tests {
         }
     }
 
-    /// A state whose lanes do not fit its curves (a damaged or hand-edited FMU state) is
-    /// refused when it is read, with the reason, instead of failing at the next step.
+    /// A state whose lanes do not fit its curves, or whose settings no step can run with (a
+    /// damaged or hand-edited FMU state), is refused when it is read, with the reason, instead
+    /// of failing at the next step; what the lanes copy or derive is rebuilt.
     #[test]
-    fn inconsistent_lanes_are_refused_when_read() {
+    fn inconsistent_states_are_refused_when_read() {
         let cpg = cpg(Integrator::ExactFlow, [0.4, 2.0]);
         let json: serde_json::Value = serde_json::to_value(&cpg).unwrap();
-        let damage = |edit: &dyn Fn(&mut serde_json::Value)| {
-            let mut bad = json.clone();
-            edit(&mut bad);
-            serde_json::from_value::<Cpg>(bad).unwrap_err().to_string()
+        let read = |edit: &dyn Fn(&mut serde_json::Value)| {
+            let mut edited = json.clone();
+            edit(&mut edited);
+            serde_json::from_value::<Cpg>(edited)
         };
-        let shorter = damage(&|v| {
+        let refusal = |edit: &dyn Fn(&mut serde_json::Value)| read(edit).unwrap_err().to_string();
+        let shorter = refusal(&|v| {
             v["lanes"]["data"].as_array_mut().unwrap().pop();
         });
-        assert!(shorter.contains("lane"), "{shorter}");
-        let fewer_curves = damage(&|v| {
+        assert!(shorter.contains("lane values do not fit 3 curves a leg"), "{shorter}");
+        let fewer_curves = refusal(&|v| {
             v["curves"].as_array_mut().unwrap().pop();
         });
-        assert!(fewer_curves.contains("curve"), "{fewer_curves}");
-        let hints = damage(&|v| {
+        assert!(fewer_curves.contains("the lanes are for 3 curves a leg, the CPG has 2"), "{fewer_curves}");
+        let hints = refusal(&|v| {
             v["lanes"]["hint"].as_array_mut().unwrap().push(0.into());
         });
-        assert!(hints.contains("hint"), "{hints}");
-        // What the lanes derive (sides, common windows) is rebuilt, not trusted.
-        let mut derived = json.clone();
-        derived["lanes"]["common_window"] = serde_json::json!([[0.0, 7.0], [0.0, 7.0]]);
-        derived["lanes"]["data"][0] = 1.0.into();
-        assert_eq!(serde_json::from_value::<Cpg>(derived).unwrap(), cpg);
+        assert!(hints.contains("7 window hints for 6 curve lanes"), "{hints}");
+        let endless = refusal(&|v| v["integrator"] = serde_json::json!({ "Rk4": { "max_step": 0.0 } }));
+        assert!(endless.contains("max_step"), "{endless}");
+        let repelling = refusal(&|v| v["oscillators"]["coupling"] = (-1.0).into());
+        assert!(repelling.contains("coupling"), "{repelling}");
+        let unwrapped = refusal(&|v| v["phases"][0] = 7.0.into());
+        assert!(unwrapped.contains("phases"), "{unwrapped}");
+        // What the lanes copy or derive (sides, window coefficients, padding, common windows)
+        // is rebuilt, not trusted: lane 0's side, its C0 coefficient, a padding lane's signal.
+        let n = cpg.lanes.n;
+        let rebuilt = read(&|v| {
+            v["lanes"]["common_window"] = serde_json::json!([[0.0, 7.0], [0.0, 7.0]]);
+            v["lanes"]["data"][Lane::Side as usize * n] = 1.0.into();
+            v["lanes"]["data"][Lane::C0 as usize * n] = 123.0.into();
+            v["lanes"]["data"][Lane::Signal as usize * n + n - 1] = 5.0.into();
+        })
+        .unwrap();
+        assert_eq!(rebuilt, cpg);
         assert_eq!(serde_json::from_value::<Cpg>(json).unwrap(), cpg);
     }
 

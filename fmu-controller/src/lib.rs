@@ -278,9 +278,30 @@ impl SetPoints {
 }
 
 /// The running controller: CPG state and precomputed curves.
+///
+/// Read back from a serialized state through [`ControllerFields`], which checks the curve
+/// count that the set-points index by.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "ControllerFields")]
 pub struct Controller {
     cpg: Cpg,
+}
+
+/// The fields of a serialized [`Controller`].
+#[derive(Deserialize)]
+struct ControllerFields {
+    cpg: Cpg,
+}
+
+impl TryFrom<ControllerFields> for Controller {
+    type Error = String;
+
+    fn try_from(f: ControllerFields) -> Result<Self, String> {
+        if f.cpg.curve_count() != CURVE_COUNT {
+            return Err(format!("the controller follows {CURVE_COUNT} curves a leg, the state has {}", f.cpg.curve_count()));
+        }
+        Ok(Controller { cpg: f.cpg })
+    }
 }
 
 impl Controller {
@@ -453,6 +474,22 @@ mod tests {
             assert_eq!(torques[slot], expected);
             assert!(r.stiffness > 0.0 && r.damping > 0.0);
         }
+    }
+
+    /// A state of a CPG with another curve count than the controller's (its set-points read
+    /// 9 a leg) is refused when it is read.
+    #[test]
+    fn controller_states_with_another_curve_count_are_refused() {
+        let controller = Controller::new(&ControllerConfig::default()).unwrap();
+        let json = serde_json::to_value(&controller).unwrap();
+        assert_eq!(serde_json::from_value::<Controller>(json.clone()).unwrap(), controller);
+        let oscillators = cpg::PhaseOscillators { frequency_hz: 1.0, coupling: 1.0 };
+        let curve = PeriodicPchip::new(&[(0.0, 1.0), (2.0, 3.0)], TAU, MIN_KNOT_GAP).unwrap();
+        let smaller = Cpg::new(oscillators, 3.0, Integrator::ExactFlow, vec![curve], [0.0, PI], &[1.0]).unwrap();
+        let mut edited = json;
+        edited["cpg"] = serde_json::to_value(&smaller).unwrap();
+        let error = serde_json::from_value::<Controller>(edited).unwrap_err().to_string();
+        assert!(error.contains("9 curves a leg, the state has 1"), "{error}");
     }
 
     #[test]

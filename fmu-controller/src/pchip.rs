@@ -113,7 +113,12 @@ impl Segment {
 }
 
 /// A periodic monotone piecewise cubic Hermite curve, coefficients precomputed.
+///
+/// Read back from a serialized state (an FMU state) through [`PchipFields`]: the segments
+/// are checked and the windows rebuilt from them, so that an edited state cannot make a
+/// lookup index past the windows or a clamp panic.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "PchipFields")]
 pub struct PeriodicPchip {
     period: f64,
     /// Sorted by phase, at least one; `segments[k]` runs from knot `k` to knot `k + 1`
@@ -135,6 +140,42 @@ struct Window {
     /// The interval's left knot phase, one period lower for the stretch past the wrap.
     origin: f64,
     cubic: Segment,
+}
+
+/// The fields of a serialized [`PeriodicPchip`]; its windows are rebuilt, not read.
+#[derive(Deserialize)]
+struct PchipFields {
+    period: f64,
+    segments: Vec<Segment>,
+}
+
+impl TryFrom<PchipFields> for PeriodicPchip {
+    type Error = String;
+
+    /// Checks what every evaluation relies on: a finite positive period, at least one
+    /// segment, finite coefficients, knot phases rising in `[0, P)`, and clamp bounds in order.
+    fn try_from(f: PchipFields) -> Result<Self, String> {
+        if !(f.period.is_finite() && f.period > 0.0) {
+            return Err(format!("curve period {} is not finite and positive", f.period));
+        }
+        if f.segments.is_empty() {
+            return Err("a curve needs at least one segment".into());
+        }
+        for (k, s) in f.segments.iter().enumerate() {
+            let numbers = [s.phase, s.width, s.value, s.slope, s.c2, s.c3, s.lower, s.upper];
+            if !numbers.iter().all(|x| x.is_finite()) {
+                return Err(format!("curve segment {k} has a value that is not finite"));
+            }
+            if !(0.0..f.period).contains(&s.phase) || (k > 0 && s.phase <= f.segments[k - 1].phase) {
+                return Err(format!("curve segment {k}: phase {} is not rising in [0, {})", s.phase, f.period));
+            }
+            if s.lower > s.upper {
+                return Err(format!("curve segment {k}: clamp bounds {} > {}", s.lower, s.upper));
+            }
+        }
+        let windows = build_windows(&f.segments, f.period);
+        Ok(PeriodicPchip { period: f.period, segments: f.segments, windows })
+    }
 }
 
 /// The windows of `segments` (see [`PeriodicPchip::windows`]).
@@ -496,6 +537,40 @@ mod tests {
         #[test]
         fn wrapping_any_phase_is_rem_euclid_bit_for_bit(x in -20.0..20.0f64) {
             prop_assert_eq!(wrap_phase(x, P).to_bits(), wrap_by_rem_euclid(x, P).to_bits());
+        }
+    }
+
+    /// A curve read back from JSON is the curve; one whose segments were edited into what
+    /// an evaluation cannot run on is refused, and its windows are rebuilt, not read.
+    #[test]
+    fn curves_read_back_checked_with_their_windows_rebuilt() {
+        let c = curve(&[(0.3, 0.2), (1.8, -0.4), (3.5, 0.6), (5.0, 0.1)]);
+        let json = serde_json::to_value(&c).unwrap();
+        assert_eq!(serde_json::from_value::<PeriodicPchip>(json.clone()).unwrap(), c);
+        let read = |edit: &dyn Fn(&mut serde_json::Value)| {
+            let mut edited = json.clone();
+            edit(&mut edited);
+            serde_json::from_value::<PeriodicPchip>(edited)
+        };
+        let without_windows = read(&|v| {
+            v.as_object_mut().unwrap().remove("windows");
+        });
+        assert_eq!(without_windows.unwrap(), c);
+        for (what, edit) in [
+            ("no segment", &(|v: &mut serde_json::Value| v["segments"] = serde_json::json!([]))
+                as &dyn Fn(&mut serde_json::Value)),
+            ("clamp bounds", &|v| v["segments"][1]["lower"] = 9.0.into()),
+            ("not rising", &|v| v["segments"][2]["phase"] = 0.1.into()),
+            ("period", &|v| v["period"] = 0.0.into()),
+        ] {
+            let error = read(edit).unwrap_err().to_string();
+            let expected = match what {
+                "no segment" => "at least one segment",
+                "clamp bounds" => "clamp bounds",
+                "not rising" => "is not rising",
+                _ => "period",
+            };
+            assert!(error.contains(expected), "{what}: {error}");
         }
     }
 
