@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="body" guid="{96e6df21-2ee2-8336-a8ac-438255f83f69}" description="2D human (9 DOF: pelvis sliders, back, hip/knee/ankle x2) wearing a massless exoskeleton, with passive joints, stops and ground contact" generationTool="exo-gait fmi-export" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="body" guid="{faee4748-dfbe-83d4-bf48-ffc1cb4089a3}" description="2D human (9 DOF: pelvis sliders, back, hip/knee/ankle x2) wearing a massless exoskeleton, with passive joints, stops and ground contact" generationTool="exo-gait fmi-export" variableNamingConvention="structured" numberOfEventIndicators="0">
 
   <CoSimulation modelIdentifier="body" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
 
@@ -556,7 +556,7 @@
     </ScalarVariable>
     <!-- index 121 -->
     <ScalarVariable name="solver.step" valueReference="117" description="largest internal integration step" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="0.001"/>
+      <Real unit="s" min="1e-7" max="1.0" start="0.001"/>
     </ScalarVariable>
     <!-- index 122 -->
     <ScalarVariable name="solver.method" valueReference="0" description="0 semi-implicit Euler, 1 Heun (RK2), 2 classical RK4" causality="parameter" variability="fixed" initial="exact">

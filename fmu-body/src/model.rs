@@ -73,7 +73,12 @@ pub struct PassiveConstants {
 }
 
 /// The constant model: parameters and derived constants.
+///
+/// Read back from a serialized state (an FMU state) through [`BodyModelFields`]: only the
+/// parameters are read, validated and the constants derived again, so that an edited state
+/// cannot carry parameters no step can run with (an internal step of 1e-300 s would never end).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "BodyModelFields")]
 pub struct BodyModel {
     pub params: BodyParams,
     /// Total mass (kg).
@@ -86,6 +91,20 @@ pub struct BodyModel {
     pub passive: PassiveConstants,
     /// Hunt-Crossley damping c derived from the restitution (s/m).
     pub contact_damping: f64,
+}
+
+/// The part of a serialized [`BodyModel`] that is read: its parameters.
+#[derive(Deserialize)]
+struct BodyModelFields {
+    params: BodyParams,
+}
+
+impl TryFrom<BodyModelFields> for BodyModel {
+    type Error = ParamError;
+
+    fn try_from(f: BodyModelFields) -> Result<Self, ParamError> {
+        BodyModel::new(f.params)
+    }
 }
 
 impl BodyModel {
@@ -147,5 +166,30 @@ impl BodyModel {
             ),
             params,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A model read back from JSON (an FMU state) is the model, its constants derived again;
+    /// one whose parameters were edited into what no step can run with is refused.
+    #[test]
+    fn models_read_back_are_validated() {
+        let model = BodyModel::new(BodyParams::default()).unwrap();
+        let json = serde_json::to_value(&model).unwrap();
+        assert_eq!(serde_json::from_value::<BodyModel>(json.clone()).unwrap(), model);
+        let mut edited = json.clone();
+        edited["total_mass"] = 1.0.into();
+        assert_eq!(serde_json::from_value::<BodyModel>(edited).unwrap(), model, "derived again");
+        let mut endless = json.clone();
+        endless["params"]["solver"]["step"] = 1e-300.into();
+        let error = serde_json::from_value::<BodyModel>(endless).unwrap_err().to_string();
+        assert!(error.contains("solver.step"), "{error}");
+        let mut massless = json;
+        massless["params"]["segments"]["thigh"]["mass"] = 0.0.into();
+        let error = serde_json::from_value::<BodyModel>(massless).unwrap_err().to_string();
+        assert!(error.contains("thigh.mass"), "{error}");
     }
 }

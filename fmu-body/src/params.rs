@@ -319,6 +319,11 @@ pub struct SolverParams {
     pub step: f64,
 }
 
+/// The allowed internal step (s). Below 0.1 µs a 1 ms communication step would take more
+/// than 10,000 internal steps, and a mistyped value (1e-12 for 1e-3) tens of minutes: not a
+/// simulation anyone means, so it is refused instead of running as good as forever.
+pub const SOLVER_STEP_RANGE: (f64, f64) = (1e-7, 1.0);
+
 impl Default for SolverParams {
     fn default() -> Self {
         SolverParams {
@@ -447,11 +452,12 @@ impl BodyParams {
         non_negative("contact.friction", c.friction)?;
         non_negative("contact.tangential_stiffness", c.tangential_stiffness)?;
         non_negative("contact.tangential_damping", c.tangential_damping)?;
+        let (shortest, longest) = SOLVER_STEP_RANGE;
         check(
             "solver.step",
             self.solver.step,
-            self.solver.step > 0.0 && self.solver.step <= 1.0,
-            "must be in (0, 1] s",
+            (shortest..=longest).contains(&self.solver.step),
+            "must be in [1e-7, 1] s",
         )?;
         finite("ground.height", self.ground_height)?;
         finite("gravity", self.gravity)?;

@@ -651,6 +651,10 @@ fn build_table() -> Table {
         if positive {
             t[i].min = Some(0.0);
         }
+        if name == "solver.step" {
+            let (shortest, longest) = fmu_body::params::SOLVER_STEP_RANGE;
+            (t[i].min, t[i].max) = (Some(shortest), Some(longest));
+        }
     }
     t.push(
         Variable::integer(

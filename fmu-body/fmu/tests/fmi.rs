@@ -113,7 +113,6 @@ fn invalid_parameters_fail_initialisation() {
     for (name, value) in [
         ("thigh.mass", 0.0),
         ("contact.restitution", 0.0),
-        ("solver.step", 0.0),
     ] {
         let fmu = Fmu::instantiate();
         fmu.enter_initialization();
@@ -131,6 +130,16 @@ fn invalid_parameters_fail_initialisation() {
         fmu.set_real(&[vr("foot.mass")], &[-1.0]),
         fmi2Status::fmi2Error
     );
+    // An internal step below 1e-7 s (a 1 ms step would take over 10,000 of them, a typo like
+    // 1e-12 for 1e-3 tens of minutes) or of zero is outside the declared range.
+    for step in [0.0, 1e-12, 2.0] {
+        let fmu = Fmu::instantiate();
+        fmu.enter_initialization();
+        assert_eq!(fmu.set_real(&[vr("solver.step")], &[step]), fmi2Status::fmi2Error, "solver.step = {step}");
+    }
+    let xml = fmi_export::model_description::<body::BodyFmu>();
+    let declaration = xml.split("name=\"solver.step\"").nth(1).and_then(|rest| rest.split("</ScalarVariable>").next());
+    assert!(declaration.is_some_and(|d| d.contains("min=\"1e-7\"") && d.contains("max=\"1.0\"")), "{declaration:?}");
 }
 
 #[test]
