@@ -214,19 +214,7 @@ impl TryFrom<CpgFields> for Cpg {
             return Err(format!("{} window hints for {} curve lanes", lanes.hint.len(), 2 * lanes.curves));
         }
         let mut lanes = f.lanes;
-        lanes.set_sides();
-        for lane in 0..2 * lanes.curves {
-            lanes.take_window(lane, &f.curves[lane % lanes.curves]);
-        }
-        for lane in 2 * lanes.curves..lanes.n {
-            for array in [Lane::Signal, Lane::Value, Lane::Slope, Lane::From, Lane::End, Lane::Origin]
-                .into_iter()
-                .chain([Lane::C0, Lane::C1, Lane::C2, Lane::C3, Lane::Lower, Lane::Upper])
-            {
-                lanes.set(array, lane, 0.0);
-            }
-        }
-        (0..2).for_each(|leg| lanes.refresh_common_window(leg));
+        lanes.rebuild_copies(&f.curves);
         Ok(Cpg {
             oscillators: f.oscillators,
             convergence: f.convergence,
@@ -437,6 +425,22 @@ impl CurveLanes {
         for lane in 0..self.n {
             self.set(Lane::Side, lane, if lane < self.curves { 0.0 } else { 1.0 });
         }
+    }
+
+    /// Rebuilds everything the lanes copy from `curves` or derive from their shape (a state
+    /// read back): each lane's side and window coefficients (from its hint), the padding
+    /// (zero), each leg's common window. Leaves the signals, values, slopes and hints.
+    fn rebuild_copies(&mut self, curves: &[PeriodicPchip]) {
+        self.set_sides();
+        for lane in 0..2 * self.curves {
+            self.take_window(lane, &curves[lane % self.curves]);
+        }
+        for lane in 2 * self.curves..self.n {
+            for array in (0..Lane::COUNT).filter(|&array| array != Lane::Side as usize) {
+                self.data[array * self.n + lane] = 0.0;
+            }
+        }
+        (0..2).for_each(|leg| self.refresh_common_window(leg));
     }
 
     /// Whether every lane's window holds its leg's phase in `phases`.

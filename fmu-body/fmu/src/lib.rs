@@ -504,7 +504,7 @@ fn build_table() -> Table {
         }
     }
     // ---- segments
-    let segment: [(&str, &str, &str, RealField, bool); 20] = [
+    let segment: [(&str, &str, &str, RealField, bool); 19] = [
         (
             "trunk.mass",
             "kg",
@@ -638,24 +638,16 @@ fn build_table() -> Table {
             |m| &mut m.params.segments.foot.toe_y,
             false,
         ),
-        (
-            "solver.step",
-            "s",
-            "largest internal integration step",
-            |m| &mut m.params.solver.step,
-            true,
-        ),
     ];
     for (name, unit, description, field, positive) in segment {
         let i = parameter(&mut t, name, unit, description, field);
         if positive {
             t[i].min = Some(0.0);
         }
-        if name == "solver.step" {
-            let (shortest, longest) = fmu_body::params::SOLVER_STEP_RANGE;
-            (t[i].min, t[i].max) = (Some(shortest), Some(longest));
-        }
     }
+    let i = parameter(&mut t, "solver.step", "s", "largest internal integration step", |m| &mut m.params.solver.step);
+    let (shortest, longest) = fmu_body::params::SOLVER_STEP_RANGE;
+    (t[i].min, t[i].max) = (Some(shortest), Some(longest));
     t.push(
         Variable::integer(
             "solver.method",
