@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="body" guid="{d58b4a32-0d58-8b89-9ef3-65719c4e95fc}" description="2D human (9 DOF: pelvis sliders, back, hip/knee/ankle x2) wearing a massless exoskeleton, with passive joints, stops and ground contact" generationTool="exo-gait fmi-export" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="body" guid="{fc8fb8a7-df3c-8f01-9ed1-0abe547129c8}" description="2D human (9 DOF: pelvis sliders, back, hip/knee/ankle x2) wearing a massless exoskeleton, with passive joints, stops and ground contact" generationTool="exo-gait fmi-export" variableNamingConvention="structured" numberOfEventIndicators="0">
 
   <CoSimulation modelIdentifier="body" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
 
@@ -589,6 +589,14 @@
     <!-- index 129 -->
     <ScalarVariable name="mass.total" valueReference="124" description="total mass of the body&apos;s segments (trunk + 2 x (thigh + shank + foot)), constant during a run" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg"/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="push.x" valueReference="125" description="external force at the trunk&apos;s centre of mass, forward (world frame), held over the step; with trunk_fixed only its moment about the hip acts" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="push.y" valueReference="126" description="external force at the trunk&apos;s centre of mass, up (world frame), held over the step; with trunk_fixed only its moment about the hip acts" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>
 

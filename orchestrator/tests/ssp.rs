@@ -217,10 +217,10 @@ fn fmi3_package_walks_as_the_fmi2_one() {
     let mut description = String::new();
     fmu.by_name("modelDescription.xml").expect("md").read_to_string(&mut description).expect("read");
     assert!(description.contains(r#"fmiVersion="3.0""#));
-    // The same connectors as FMI 2.0's: Float64 is ssc:Real (78 outputs, 18 inputs).
+    // The same connectors as FMI 2.0's: Float64 is ssc:Real (78 outputs, 20 inputs).
     let reals = |ssd: String| ssd.matches("<ssc:Real/>").count();
-    assert_eq!(reals(ssd_of(&package)), 96);
-    assert_eq!(reals(ssd_of(&export(dir.path()))), 96);
+    assert_eq!(reals(ssd_of(&package)), 98);
+    assert_eq!(reals(ssd_of(&export(dir.path()))), 98);
     let (three, two) = (dir.path().join("three.csv"), dir.path().join("two.csv"));
     run_ok(&["simulate", "--system", text(&package), "-o", text(&three)]);
     run_ok(&["simulate", "--params", text(&gait()), "--stop-time", "1", "-o", text(&two)]);

@@ -1,8 +1,8 @@
 //! # body: the FMI 2.0 Co-Simulation FMU of the human wearing the exoskeleton
 //!
 //! A thin wrapper of the [`fmu_body`] core: [`BodyFmu`] holds the FMU-facing values (every
-//! parameter of SPEC 7, the six torque inputs, the outputs) and a [`fmu_body::Body`] once
-//! initialised; `fmi_export` turns it into the C API.
+//! parameter of SPEC 7, the six torque inputs and the trunk push, the outputs) and a
+//! [`fmu_body::Body`] once initialised; `fmi_export` turns it into the C API.
 //!
 //! * Start values are the passive swing of SPEC 5.1, so `fmpy simulate body.fmu` shows it.
 //! * Outputs read straight from the state (joint angles and velocities, pelvis, back) are copied
@@ -38,6 +38,8 @@ pub struct BodyFmu {
     pub qd0: [f64; NQ],
     /// Exoskeleton torque inputs, hip_l … ankle_r (N·m).
     pub torque: [f64; NJ],
+    /// `push.x`, `push.y`: external force at the trunk's centre of mass (N), world frame.
+    pub push: [f64; 2],
     pub outputs: Outputs,
     /// The running body, `None` until `initialize`.
     body: Option<Body>,
@@ -695,6 +697,21 @@ fn build_table() -> Table {
         OutputGroup::Motion,
         |o| &mut o.total_mass,
     );
+    // ---- inputs added later, last so that no earlier value reference moves
+    for (axis, (a, direction)) in [("x", "forward"), ("y", "up")].into_iter().enumerate() {
+        t.push(
+            Variable::real_field(
+                format!("push.{a}"),
+                Causality::Input,
+                Variability::Continuous,
+                field!(BodyFmu, push[axis]),
+            )
+            .unit("N")
+            .description(format!(
+                "external force at the trunk's centre of mass, {direction} (world frame), held over the step; with trunk_fixed only its moment about the hip acts"
+            )),
+        );
+    }
     t
 }
 
@@ -733,6 +750,7 @@ impl FmuModel for BodyFmu {
             q0: swing.q0,
             qd0: swing.qd0,
             torque: [0.0; NJ],
+            push: [0.0; 2],
             outputs: Outputs::default(),
             body: None,
             derived_stale: ALL_STALE,
@@ -757,6 +775,7 @@ impl FmuModel for BodyFmu {
             .as_mut()
             .ok_or_else(|| ModelError::StepFailed("the FMU is not initialised".into()))?;
         body.torque = self.torque;
+        body.push = self.push;
         body.set_ground_height(self.params.ground_height);
         let result = body
             .step(step_size)

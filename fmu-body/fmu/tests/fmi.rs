@@ -258,9 +258,100 @@ fn model_description_names_the_interface() {
         "foot.heel_x",
         "solver.method",
         "solver.step",
+        "push.x",
+        "push.y",
     ] {
         assert!(xml.contains(&format!("name=\"{name}\"")), "{name} missing");
     }
     assert!(xml.contains("stopTime=\"10"));
     fmi_export::validate_table::<body::BodyFmu>().unwrap();
+}
+
+/// `push.x`, `push.y`: inputs at the end of the table, held over the step as the torques
+/// are, the same force the core applies.
+#[test]
+fn push_inputs_match_the_core() {
+    let s = scenario::standing();
+    let mut fmu = Fmu::started(&s);
+    let mut core = Body::new(BodyModel::new(s.params).unwrap(), 0.0, s.q0, s.qd0);
+    assert_eq!((fmu.get("push.x"), fmu.get("push.y")), (0.0, 0.0), "start 0");
+    // Last in the table: no earlier value reference moved.
+    let names: Vec<&str> = <body::BodyFmu as fmi_export::FmuModel>::variables().iter().map(|v| v.name.as_str()).collect();
+    assert_eq!(names[names.len() - 2..], ["push.x", "push.y"]);
+    assert_eq!((vr("push.x"), vr("push.y")), (vr("mass.total") + 1, vr("mass.total") + 2));
+    for i in 0..300 {
+        let push = [100.0 * (i as f64 * 0.01).sin(), 50.0];
+        fmu.set("push.x", push[0]);
+        fmu.set("push.y", push[1]);
+        core.push = push;
+        assert_eq!(fmu.step(1e-3), fmi2Status::fmi2OK);
+        core.step(1e-3).unwrap();
+    }
+    compare(&fmu, &core.outputs(), 0.0);
+}
+
+/// An FMU state taken while a push is applied carries the push: restored (in memory and
+/// from the serialized bytes, into another instance) after the push was changed, it has the
+/// saved push back and continues bit for bit.
+#[test]
+fn fmu_state_carries_the_push() {
+    let names = ["hip_l.angle", "pelvis.x", "com.vx", "com.vy", "back.angle", "push.x", "push.y"];
+    let read = |fmu: &Fmu| names.map(|n| fmu.get(n).to_bits());
+    let mut fmu = Fmu::started(&scenario::standing());
+    fmu.set("push.x", 100.0);
+    fmu.set("push.y", 50.0);
+    for _ in 0..100 {
+        assert_eq!(fmu.step(1e-3), fmi2Status::fmi2OK);
+    }
+    let mut saved = std::ptr::null_mut();
+    assert_eq!(unsafe { body::fmi2GetFMUstate(fmu.c, &mut saved) }, fmi2Status::fmi2OK);
+    let mut size = 0;
+    assert_eq!(unsafe { body::fmi2SerializedFMUstateSize(fmu.c, saved, &mut size) }, fmi2Status::fmi2OK);
+    let mut bytes = vec![0u8; size];
+    assert_eq!(
+        unsafe { body::fmi2SerializeFMUstate(fmu.c, saved, bytes.as_mut_ptr().cast(), size) },
+        fmi2Status::fmi2OK
+    );
+    let t_saved = fmu.time;
+    let run = |fmu: &mut Fmu| {
+        for _ in 0..100 {
+            assert_eq!(fmu.step(1e-3), fmi2Status::fmi2OK);
+        }
+        read(fmu)
+    };
+    let first = run(&mut fmu);
+    // A different push afterwards, which the restore must undo.
+    fmu.set("push.x", -30.0);
+    fmu.set("push.y", 0.0);
+    assert_eq!(fmu.step(1e-3), fmi2Status::fmi2OK);
+    assert_eq!(unsafe { body::fmi2SetFMUstate(fmu.c, saved) }, fmi2Status::fmi2OK);
+    fmu.time = t_saved;
+    assert_eq!((fmu.get("push.x"), fmu.get("push.y")), (100.0, 50.0), "the saved push");
+    assert_eq!(run(&mut fmu), first, "restored in memory");
+    let mut other = Fmu::started(&scenario::standing());
+    let mut from_bytes = std::ptr::null_mut();
+    assert_eq!(
+        unsafe { body::fmi2DeSerializeFMUstate(other.c, bytes.as_ptr().cast(), size, &mut from_bytes) },
+        fmi2Status::fmi2OK
+    );
+    assert_eq!(unsafe { body::fmi2SetFMUstate(other.c, from_bytes) }, fmi2Status::fmi2OK);
+    other.time = t_saved;
+    assert_eq!(run(&mut other), first, "restored from the serialized bytes");
+    for (fmu, mut state) in [(&fmu, saved), (&other, from_bytes)] {
+        assert_eq!(unsafe { body::fmi2FreeFMUstate(fmu.c, &mut state) }, fmi2Status::fmi2OK);
+    }
+}
+
+/// A non-finite push is refused by the set with an error status, as a non-finite torque
+/// is, and no value is taken.
+#[test]
+fn a_non_finite_push_is_refused() {
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        for name in ["push.x", "push.y", "hip_l.torque"] {
+            let fmu = Fmu::started(&scenario::standing());
+            fmu.set(name, 20.0);
+            assert_eq!(fmu.set_real(&[vr(name)], &[bad]), fmi2Status::fmi2Error, "{name} = {bad}");
+            assert_eq!(fmu.get(name), 20.0, "{name}: the value before the refused set");
+        }
+    }
 }

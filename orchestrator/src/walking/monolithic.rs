@@ -62,6 +62,8 @@ enum BodyVar {
     KineticEnergy,
     PotentialEnergy,
     Torque(usize),
+    /// External force at the trunk's centre of mass, axis 0 x (forward), 1 y (up) (N).
+    Push(usize),
     /// Initial coordinate `q0[i]` (parameter).
     Q0(usize),
     /// Initial velocity `qd0[i]` (parameter).
@@ -120,6 +122,7 @@ pub struct BodyCore {
     q0: [f64; NQ],
     qd0: [f64; NQ],
     torque: [f64; NJ],
+    push: [f64; 2],
     body: Option<Body>,
     outputs: Outputs,
     fresh: OutputsFresh,
@@ -180,6 +183,9 @@ impl BodyCore {
         add("ground.height".into(), BodyVar::GroundHeight, Parameter, VarType::Real);
         add("gravity".into(), BodyVar::Gravity, Parameter, VarType::Real);
         add("solver.step".into(), BodyVar::SolverStep, Parameter, VarType::Real);
+        // Reals before the Booleans: a Real's value reference is its table index.
+        add("push.x".into(), BodyVar::Push(0), Input, VarType::Real);
+        add("push.y".into(), BodyVar::Push(1), Input, VarType::Real);
         add("trunk_fixed".into(), BodyVar::TrunkFixed, Parameter, VarType::Boolean);
         add("stops.enabled".into(), BodyVar::StopsEnabled, Parameter, VarType::Boolean);
         number_by_type(&mut variables);
@@ -196,6 +202,7 @@ impl BodyCore {
             q0: scenario.q0,
             qd0: scenario.qd0,
             torque: [0.0; NJ],
+            push: [0.0; 2],
             body: None,
             outputs: Outputs::default(),
             fresh: OutputsFresh::default(),
@@ -248,6 +255,7 @@ impl Slave for BodyCore {
         self.q0 = self.default_q0;
         self.qd0 = self.default_qd0;
         self.torque = [0.0; NJ];
+        self.push = [0.0; 2];
         self.body = None;
         self.fresh = OutputsFresh::default();
         Ok(())
@@ -264,6 +272,7 @@ impl Slave for BodyCore {
                 (BodyVar::Gravity, Value::Real(v)) => self.params.gravity = v,
                 (BodyVar::SolverStep, Value::Real(v)) => self.params.solver.step = v,
                 (BodyVar::Torque(j), Value::Real(v)) => self.torque[j] = v,
+                (BodyVar::Push(axis), Value::Real(v)) if v.is_finite() => self.push[axis] = v,
                 (BodyVar::TrunkFixed, Value::Boolean(b)) => self.params.trunk_fixed = b,
                 (BodyVar::StopsEnabled, Value::Boolean(b)) => self.params.stops.enabled = b,
                 (var, value) => return Err(self.error("set", format!("{var:?} cannot be set to {value:?}"))),
@@ -276,6 +285,7 @@ impl Slave for BodyCore {
         let model = BodyModel::new(self.params).map_err(|e| self.error("initialize", e))?;
         let mut body = Body::new(model, start_time, self.q0, self.qd0);
         body.torque = self.torque;
+        body.push = self.push;
         self.body = Some(body);
         self.fresh = OutputsFresh::default();
         Ok(())
@@ -341,6 +351,7 @@ impl Slave for BodyCore {
                 BodyVar::KineticEnergy => o.kinetic_energy,
                 BodyVar::PotentialEnergy => o.potential_energy,
                 BodyVar::Torque(j) => body.torque[j],
+                BodyVar::Push(axis) => body.push[axis],
                 BodyVar::Q0(i) => self.q0[i],
                 BodyVar::Qd0(i) => self.qd0[i],
                 BodyVar::GroundHeight => body.model().params.ground_height,
@@ -357,10 +368,22 @@ impl Slave for BodyCore {
             return Err(self.error("set", "not initialised"));
         };
         for (&vr, &value) in value_references.iter().zip(values) {
-            // The torques are the body's only Real inputs.
-            match body.torque.get_mut((vr as usize).wrapping_sub(BODY_TORQUES)) {
-                Some(torque) => *torque = value,
-                None => {
+            // The torques are the body's Real inputs, and the push.
+            if let Some(torque) = body.torque.get_mut((vr as usize).wrapping_sub(BODY_TORQUES)) {
+                *torque = value;
+                continue;
+            }
+            match self.table.get(vr as usize) {
+                // As the FMU, which refuses a non-finite value and takes none.
+                Some(BodyVar::Push(_)) if !value.is_finite() => {
+                    return Err(SlaveError {
+                        instance: self.name.clone(),
+                        call: "set",
+                        status: format!("push value {value} is not finite; no value was taken"),
+                    })
+                }
+                Some(&BodyVar::Push(axis)) => body.push[axis] = value,
+                _ => {
                     return Err(SlaveError {
                         instance: self.name.clone(),
                         call: "set",
