@@ -211,6 +211,9 @@ pub fn walking_body_start_values() -> Vec<(String, toml::Value)> {
         ("stops.enabled".to_owned(), toml::Value::Boolean(body.params.stops.enabled)),
         ("ground.height".to_owned(), toml::Value::Float(body.params.ground_height)),
         ("pelvis.y0".to_owned(), toml::Value::Float(body.q0[fmu_body::dof::PELVIS_Y])),
+        // No push in the nominal run: the disturbance input is held at zero on purpose.
+        ("push.x".to_owned(), toml::Value::Float(0.0)),
+        ("push.y".to_owned(), toml::Value::Float(0.0)),
     ];
     for (j, joint) in crate::walking::scoring::JOINTS.iter().enumerate() {
         values.push((format!("{joint}.angle0"), toml::Value::Float(body.q0[fmu_body::dof::HIP_L + j])));
@@ -451,13 +454,15 @@ pub fn resolve(description: &SystemDescription, interfaces: Vec<ModelInterface>)
                 fmu: fmu_index,
                 variable: variable_index,
             };
-            if v.causality == Causality::Input && !fed_by.contains_key(&endpoint) {
-                let held = match fmu.start_values.iter().find(|s| s.value_reference == v.value_reference && s.value.var_type() == v.var_type) {
-                    Some(_) => "the value set in the system file",
-                    None => "its start value",
-                };
+            // An input the system file gives a value is held there on purpose (the body's
+            // push, which the master or a disturbance drives); only a forgotten one warns.
+            let set_here = fmu
+                .start_values
+                .iter()
+                .any(|s| s.value_reference == v.value_reference && s.value.var_type() == v.var_type);
+            if v.causality == Causality::Input && !fed_by.contains_key(&endpoint) && !set_here {
                 warnings.push(format!(
-                    "input {}.{} is not connected; it keeps {held}",
+                    "input {}.{} is not connected; it keeps its start value (set it in the system file to hold a value on purpose)",
                     fmu.name, v.name
                 ));
             }
@@ -733,6 +738,10 @@ mod tests {
         assert!(system.connections.is_empty());
         assert_eq!(system.warnings.len(), 2, "{:?}", system.warnings);
         assert!(system.warnings.iter().any(|w| w.contains("body.a.torque")));
+        // An input given a value in the system file is held on purpose: no warning.
+        let held = resolve(&description("connect_by_name = false\n[fmu.body.parameters]\n\"a.torque\" = 0.0"), interfaces()).expect("resolve");
+        assert_eq!(held.warnings.len(), 1, "{:?}", held.warnings);
+        assert!(!held.warnings.iter().any(|w| w.contains("body.a.torque")));
     }
 
     #[test]
