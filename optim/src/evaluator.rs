@@ -332,6 +332,25 @@ fn worker_loop<O: Objective>(
     }
 }
 
+/// Evaluates `positions` once each on `threads` workers of `objective` (the optimiser's own
+/// evaluator: one worker per thread, created on it; hand-out in index order) and returns the
+/// evaluations in the order of `positions`, or `None` when `stop` was raised first. For work
+/// that is not an optimisation but wants the same workers, e.g. a robustness scan.
+pub fn evaluate_batch<O: Objective>(
+    objective: &O,
+    positions: &[Vec<f64>],
+    threads: usize,
+    stop: Option<&AtomicBool>,
+) -> Result<Option<Vec<Evaluation>>> {
+    std::thread::scope(|scope| {
+        let mut evaluator = Evaluator::start(scope, objective, threads.min(positions.len()).max(1), stop)?;
+        Ok(match evaluator.evaluate(positions, &[])? {
+            BatchOutcome::Done(evaluations) => Some(evaluations),
+            BatchOutcome::Stopped => None,
+        })
+    })
+}
+
 pub(crate) fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
     if let Some(s) = payload.downcast_ref::<&str>() {
         (*s).to_string()

@@ -84,6 +84,7 @@ pub use cmaes::{
 };
 pub use config::{BoundHandling, PsoConfig, SeedParams, Spso2011Params, Variant};
 pub use error::{OptimError, Result};
+pub use evaluator::evaluate_batch;
 pub use objective::{Evaluation, Goal, Objective, ProblemSignature};
 pub use rng::{RngState, TOPOLOGY_STREAM};
 pub use run_dir::{

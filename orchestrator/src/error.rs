@@ -247,6 +247,8 @@ pub enum Error {
     Plot { path: PathBuf, message: String },
     #[error("optimisation: {0}")]
     Optimize(String),
+    #[error("battery {path}: {message}")]
+    Battery { path: PathBuf, message: String },
     #[error("{0}")]
     Usage(String),
 }

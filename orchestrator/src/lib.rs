@@ -29,6 +29,7 @@ pub mod locate;
 pub mod master;
 pub mod plots;
 pub mod report;
+pub mod robustness;
 pub mod scenarios;
 pub mod ssp;
 pub mod system;

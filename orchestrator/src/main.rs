@@ -11,7 +11,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-use orchestrator::commands::{bench, check, export_ssp, inspect, optimize, scenario, simulate};
+use orchestrator::commands::{bench, check, export_ssp, inspect, optimize, robustness, scenario, simulate};
 
 #[derive(Parser)]
 #[command(name = "orchestrator", version, about = "FMI 2.0 and FMI 3.0 co-simulation master for the exoskeleton gait FMUs")]
@@ -35,6 +35,9 @@ enum Command {
     Scenario(scenario::ScenarioArgs),
     /// Tune the controller's parameters by a particle swarm (the default) or CMA-ES.
     Optimize(optimize::OptimizeArgs),
+    /// How large a push, step, slope, payload or slippery patch a gait survives: the
+    /// disturbance battery, a table, robustness.json and a survival map.
+    Robustness(robustness::RobustnessArgs),
     /// Benchmark the optimiser: the full default run, its peak memory, and the speed-up
     /// from 1 thread to several (in process unless --fmi).
     BenchOptimize(bench::BenchArgs),
@@ -57,6 +60,7 @@ fn main() -> ExitCode {
         Command::Inspect(args) => inspect::run(args).map(success),
         Command::Scenario(args) => scenario::run(args).map(success),
         Command::Optimize(args) => optimize::run(args).map(optimize::RunEnd::exit_code),
+        Command::Robustness(args) => robustness::run(args).map(success),
         Command::BenchOptimize(args) => bench::run(args).map(success),
     };
     match result {

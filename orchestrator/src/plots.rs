@@ -535,10 +535,19 @@ pub fn spread_poses(poses: &[Pose], spread: f64) -> Vec<Pose> {
 
 /// Stick-figure snapshots (report Fig 8) side by side along the walking direction.
 pub fn stick_figures(path: &Path, title: &str, poses: &[Pose], ground_height: f64) -> Result<(), Error> {
+    stick_figures_over(path, title, poses, &[(f64::NEG_INFINITY, ground_height), (f64::INFINITY, ground_height)])
+}
+
+/// [`stick_figures`] over a floor that is not flat: `floor` is its profile, (x, y) points in
+/// order of x (the ends may be infinite: they are cut at the plot's edges).
+pub fn stick_figures_over(path: &Path, title: &str, poses: &[Pose], floor: &[(f64, f64)]) -> Result<(), Error> {
     let to_error = plot_error(path);
     let xs = poses.iter().flat_map(|p| p.legs.iter().flatten().map(|q| q.0).chain([p.head.0, p.hip.0]));
     let (x0, x1) = range_of(xs.collect::<Vec<_>>().iter());
-    let (y0, y1) = (ground_height - 0.1, poses.iter().map(|p| p.head.1).fold(ground_height + 1.0, f64::max) + 0.1);
+    let floor: Vec<(f64, f64)> = floor.iter().map(|&(x, y)| (x.clamp(x0, x1), y)).collect();
+    let ground_low = floor.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
+    let ground_low = if ground_low.is_finite() { ground_low } else { 0.0 };
+    let (y0, y1) = (ground_low - 0.1, poses.iter().map(|p| p.head.1).fold(ground_low + 1.0, f64::max) + 0.1);
     // Equal scales on both axes.
     let height_px = 420u32;
     let width_px = ((x1 - x0) / (y1 - y0) * f64::from(height_px)).clamp(400.0, 6000.0) as u32;
@@ -559,7 +568,7 @@ pub fn stick_figures(path: &Path, title: &str, poses: &[Pose], ground_height: f6
         .draw()
         .map_err(|e| to_error(e.to_string()))?;
     chart
-        .draw_series(std::iter::once(PathElement::new(vec![(x0, ground_height), (x1, ground_height)], BLACK)))
+        .draw_series(std::iter::once(PathElement::new(floor, BLACK)))
         .map_err(|e| to_error(e.to_string()))?;
     let colors = [LEFT_COLOR, RIGHT_COLOR, REFERENCE_COLOR];
     for pose in poses {

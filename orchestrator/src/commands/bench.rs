@@ -373,6 +373,7 @@ pub fn run(args: BenchArgs) -> Result<(), Error> {
         speed,
         frequency_bounds,
         grf_limit,
+        robust: None,
     };
     // Refused options fail before any output directory exists.
     if !args.compare_optimizers {

@@ -7,6 +7,7 @@ pub mod check;
 pub mod export_ssp;
 pub mod inspect;
 pub mod optimize;
+pub mod robustness;
 pub mod scenario;
 pub mod simulate;
 

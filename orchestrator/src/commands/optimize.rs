@@ -177,6 +177,11 @@ pub struct OptimizeArgs {
     pub step: f64,
     #[command(flatten)]
     pub check: CheckArgs,
+    /// Robust optimisation: also score each candidate on the disturbances of this battery
+    /// file's [[case]] list (the worst or the mean of the scores, `combine`); see
+    /// `orchestrator robustness`.
+    #[arg(long)]
+    pub robust: Option<PathBuf>,
     /// No progress bar (e.g. in logs).
     #[arg(long)]
     pub quiet: bool,
@@ -427,6 +432,12 @@ pub fn run(args: OptimizeArgs) -> Result<RunEnd, Error> {
             let config = dir.read_config().map_err(pso_error)?;
             args.optimizer.check_resume(&config.optimizer, path)?;
             args.request.refuse_on_resume(path)?;
+            if args.robust.is_some() {
+                return Err(Error::Usage(format!(
+                    "--robust cannot change a resumed run: {} continues with the disturbances it started with",
+                    path.display()
+                )));
+            }
             let settings: ObjectiveSettings = serde_json::from_value(config.objective.clone()).map_err(|e| {
                 Error::Optimize(format!("{}: the objective settings cannot be read: {e}", path.display()))
             })?;
@@ -444,6 +455,10 @@ pub fn run(args: OptimizeArgs) -> Result<RunEnd, Error> {
                 speed,
                 frequency_bounds,
                 grf_limit,
+                robust: match &args.robust {
+                    Some(path) => Some(crate::robustness::battery::Battery::from_file(path)?.robust_settings(path)?),
+                    None => None,
+                },
             };
             // The objective first: bad settings leave no empty run directory behind.
             let objective = WalkingObjective::new(settings)?;

@@ -6,6 +6,7 @@
 //! on the thread that created it: create one per worker thread.
 
 pub mod direct;
+pub mod disturbance;
 pub mod monolithic;
 pub mod objective;
 pub mod scoring;
@@ -234,7 +235,11 @@ impl WalkingProbe {
                 ),
             });
         }
-        self.rules = StopRules::for_ranges(ranges);
+        // The run's terrain stays: it belongs to the run, not to the body's ranges.
+        self.rules = StopRules {
+            terrain: self.rules.terrain,
+            ..StopRules::for_ranges(ranges)
+        };
         Ok(())
     }
 
@@ -380,6 +385,23 @@ pub struct WalkingEvaluator {
     /// Value references of the optimised controller parameters, in flat order.
     parameter_refs: Vec<u32>,
     parameter_values: Vec<StartValue>,
+    body: usize,
+    /// What a disturbed run sets and reads.
+    disturbance_targets: disturbance::DisturbanceTargets,
+}
+
+/// A disturbed run: its outcome and whether the walker survived the disturbance (see
+/// [`disturbance`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct DisturbedOutcome {
+    pub outcome: WalkingOutcome,
+    pub survived: bool,
+    /// The pelvis's forward position at the end of the run (m).
+    pub final_x: f64,
+    /// Where the pelvis had to get to (m); `None`: a push that never fired.
+    pub finish_line: Option<f64>,
+    /// When the push began (s), for a push.
+    pub push_started: Option<f64>,
 }
 
 impl WalkingEvaluator {
@@ -429,6 +451,8 @@ impl WalkingEvaluator {
             controller: roles.controller,
             parameter_values: Vec::with_capacity(parameter_refs.len()),
             parameter_refs,
+            body: roles.body,
+            disturbance_targets: disturbance::DisturbanceTargets::new(system, roles.body, roles.controller),
         })
     }
 
@@ -463,6 +487,53 @@ impl WalkingEvaluator {
         values: &[f64],
         extra: &mut O,
     ) -> Result<(WalkingOutcome, RunEnd), crate::Error> {
+        self.run_inner(values, &[], extra)
+    }
+
+    /// Runs once with the controller parameters `values` under `disturbance` (its body values
+    /// set, its push applied, the stop rules on its terrain), observing with `extra` as well,
+    /// and judges whether the walker survived it. A disturbance this body cannot take (a
+    /// missing variable, a bad magnitude) is an error before anything runs; a fall is an
+    /// outcome.
+    pub fn run_disturbed<O: Observer + ?Sized>(
+        &mut self,
+        values: &[f64],
+        disturbance: &disturbance::Disturbance,
+        extra: &mut O,
+    ) -> Result<DisturbedOutcome, crate::Error> {
+        let body_values = self
+            .disturbance_targets
+            .body_start_values(disturbance)
+            .map_err(|e| crate::Error::Usage(e.to_string()))?;
+        let mut push = self.disturbance_targets.push_observer(disturbance);
+        self.probe.rules.terrain = disturbance.terrain();
+        let result = match push.as_mut() {
+            Some(push) => self.run_inner(values, &body_values, &mut (push, extra)),
+            None => self.run_inner(values, &body_values, extra),
+        };
+        self.probe.rules.terrain = None;
+        let (outcome, _) = result?;
+        let final_x = self.probe.last_sample().pelvis_x;
+        let start_x = final_x - outcome.metrics.distance;
+        let after_push = push.as_ref().and_then(|p| p.ended_at_x);
+        let finish_line = disturbance.finish_line(after_push, start_x);
+        let survived = outcome.stop == StopReason::Completed && finish_line.is_some_and(|line| final_x >= line);
+        Ok(DisturbedOutcome {
+            survived,
+            final_x,
+            finish_line,
+            push_started: push.and_then(|p| p.started),
+            outcome,
+        })
+    }
+
+    /// One run with `values` for the controller and `body_values` for the body.
+    fn run_inner<O: Observer + ?Sized>(
+        &mut self,
+        values: &[f64],
+        body_values: &[StartValue],
+        extra: &mut O,
+    ) -> Result<(WalkingOutcome, RunEnd), crate::Error> {
         if values.len() != self.parameter_refs.len() {
             return Err(crate::Error::Usage(format!(
                 "{} controller parameter values given, {} expected",
@@ -483,7 +554,7 @@ impl WalkingEvaluator {
                     value: Value::Real(v),
                 }),
         );
-        self.master.initialize(&[(self.controller, &self.parameter_values)])?;
+        self.master.initialize(&[(self.controller, &self.parameter_values), (self.body, body_values)])?;
         self.probe.clear();
         let end = {
             let mut observers = (&mut self.probe, extra);

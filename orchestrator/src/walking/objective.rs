@@ -52,6 +52,11 @@ pub struct ObjectiveSettings {
     /// directories.
     #[serde(default)]
     pub grf_limit: Option<f64>,
+    /// `optimize --robust`: the disturbances each candidate also meets and how their scores
+    /// combine with the nominal run's; `None`: the nominal run alone. Absent from older run
+    /// directories.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub robust: Option<crate::robustness::battery::RobustSettings>,
 }
 
 /// The default bounds (Hz) of `cpg.frequency` when the objective asks for a speed: the stride
@@ -109,7 +114,7 @@ pub struct WalkingObjective {
 /// A worker could not be created (e.g. an FMU failed to load on a worker thread).
 #[derive(Debug, thiserror::Error)]
 #[error("cannot create a walking evaluator: {0}")]
-pub struct WorkerError(String);
+pub struct WorkerError(pub(crate) String);
 
 impl WalkingObjective {
     pub fn new(settings: ObjectiveSettings) -> Result<Self, Error> {
@@ -127,6 +132,17 @@ impl WalkingObjective {
             }
         }
         let system = settings.system()?;
+        if let Some(robust) = &settings.robust {
+            // Each case must be one this body can take: refused now, not scored worst later.
+            if robust.cases.is_empty() {
+                return Err(Error::Usage("a robust objective needs at least one disturbance case".into()));
+            }
+            let roles = system.walking.ok_or_else(|| Error::Usage("a robust objective needs a walking system".into()))?;
+            let targets = crate::walking::disturbance::DisturbanceTargets::new(&system, roles.body, roles.controller);
+            for case in &robust.cases {
+                targets.body_start_values(case).map_err(|e| Error::Usage(format!("robust case: {e}")))?;
+            }
+        }
         // Fail now, on the calling thread, rather than in every worker.
         let objective = WalkingObjective { settings, system };
         objective.evaluator().map_err(|e| Error::Optimize(e.to_string()))?;
@@ -180,7 +196,8 @@ impl optim::Objective for WalkingObjective {
 
     fn metric_names(&self) -> Vec<String> {
         let effort = (self.settings.fitness == FitnessKind::Effort).then_some(EFFORT_METRIC_NAMES.iter()).into_iter().flatten();
-        METRIC_NAMES.iter().chain(effort).map(|s| (*s).to_owned()).collect()
+        let robust = self.settings.robust.is_some().then_some(ROBUST_METRIC_NAMES.iter()).into_iter().flatten();
+        METRIC_NAMES.iter().chain(effort).chain(robust).map(|s| (*s).to_owned()).collect()
     }
 
     fn new_worker(&self) -> Result<WalkingEvaluator, WorkerError> {
@@ -196,10 +213,14 @@ impl optim::Objective for WalkingObjective {
     /// that does not beat it cannot either, and the swarm moves exactly as if both had run.
     /// Such a position is scored by its nominal run alone (in `history.csv` too). Most
     /// positions do not improve their particle's best, so this saves most check runs.
+    ///
+    /// With `--robust` the disturbed runs follow at the nominal step, on the same rule for
+    /// the worst of the scores (a nominal score that does not beat the incumbent is not run
+    /// further); a mean of the scores can rise above the nominal one, so then every case runs.
     fn evaluate_against(&self, worker: &mut WalkingEvaluator, x: &[f64], incumbent: f64) -> optim::Evaluation {
         let step = self.settings.step;
         let nominal = run_at(worker, x, step, self.settings.fitness);
-        match self.settings.check_step_ratio {
+        let nominal = match self.settings.check_step_ratio {
             // `!(a > b)` also holds for a NaN score, the worst.
             Some(ratio) if nominal.fitness > incumbent => {
                 let check = run_at(worker, x, step * ratio, self.settings.fitness);
@@ -207,8 +228,58 @@ impl optim::Objective for WalkingObjective {
                 worse(nominal, check)
             }
             _ => nominal,
+        };
+        match &self.settings.robust {
+            None => nominal,
+            Some(robust) => robust_score(worker, x, robust, nominal, incumbent),
         }
     }
+}
+
+/// The metrics a robust objective records after the others: how many of its cases the
+/// candidate survived, and how many ran.
+pub const ROBUST_METRIC_NAMES: [&str; 2] = ["cases_survived", "cases_run"];
+
+/// Combines the nominal evaluation with the runs of `robust`'s cases (see
+/// [`WalkingObjective::evaluate_against`]). The metrics stay the nominal run's, followed by
+/// [`ROBUST_METRIC_NAMES`].
+fn robust_score(
+    worker: &mut WalkingEvaluator,
+    x: &[f64],
+    robust: &crate::robustness::battery::RobustSettings,
+    mut nominal: optim::Evaluation,
+    incumbent: f64,
+) -> optim::Evaluation {
+    use crate::robustness::battery::Combine;
+    let (mut worst, mut sum, mut survived, mut ran) = (nominal.fitness, nominal.fitness, 0usize, 0usize);
+    let skip = robust.combine == Combine::Worst && !(nominal.fitness > incumbent);
+    if !skip {
+        for case in &robust.cases {
+            let fitness = match worker.run_disturbed(x, case, &mut crate::master::NoObserver) {
+                Ok(d) => {
+                    survived += usize::from(d.survived);
+                    d.outcome.fitness
+                }
+                // The evaluator refuses only what the objective's checks let through by
+                // mistake: rank it worst, as a refused parameter set is.
+                Err(_) => f64::NAN,
+            };
+            ran += 1;
+            if fitness.is_nan() || fitness < worst {
+                worst = fitness;
+            }
+            sum += fitness;
+            if robust.combine == Combine::Worst && !(worst > incumbent) {
+                break;
+            }
+        }
+    }
+    nominal.fitness = match robust.combine {
+        Combine::Worst => worst,
+        Combine::Mean => sum / (1 + ran) as f64,
+    };
+    nominal.metrics.extend([survived as f64, ran as f64]);
+    nominal
 }
 
 /// The worse of two evaluations by fitness (a NaN fitness, a refused run, is worst); the
@@ -275,6 +346,7 @@ mod tests {
             speed: None,
             frequency_bounds: None,
             grf_limit: None,
+            robust: None,
         }
     }
 

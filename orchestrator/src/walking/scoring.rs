@@ -77,6 +77,9 @@ pub struct StopRules {
     pub joint_ranges: [(f64, f64); 6],
     /// Allowed centre-of-mass height (m), exclusive.
     pub com_height: (f64, f64),
+    /// A floor that is not flat (a disturbance's step or slope): the centre-of-mass height is
+    /// then measured from the surface under the pelvis. `None`: from the flat floor.
+    pub terrain: Option<crate::walking::disturbance::Terrain>,
 }
 
 impl Default for StopRules {
@@ -98,6 +101,7 @@ impl StopRules {
         StopRules {
             joint_ranges,
             com_height: COM_HEIGHT_RANGE,
+            terrain: None,
         }
     }
 }
@@ -122,7 +126,8 @@ impl StopRules {
             pass &= (sample.angles[j] >= lo) & (sample.angles[j] <= hi);
         }
         let (lo, hi) = self.com_height;
-        pass &= (sample.com_y > lo) & (sample.com_y < hi);
+        let com_y = self.com_above_floor(sample);
+        pass &= (com_y > lo) & (com_y < hi);
         if pass {
             None
         } else {
@@ -163,10 +168,21 @@ impl StopRules {
             }
         }
         let (lo, hi) = self.com_height;
-        if sample.com_y <= lo || sample.com_y >= hi {
-            return Some(StopReason::ComHeight { height: sample.com_y });
+        let com_y = self.com_above_floor(sample);
+        if com_y <= lo || com_y >= hi {
+            return Some(StopReason::ComHeight { height: com_y });
         }
         None
+    }
+
+    /// The centre of mass's height above the floor under the pelvis (the flat floor's
+    /// height is part of the rules' range, as before terrain existed).
+    #[inline(always)]
+    fn com_above_floor(&self, sample: &WalkingSample) -> f64 {
+        match &self.terrain {
+            None => sample.com_y,
+            Some(terrain) => sample.com_y - terrain.height_at(sample.pelvis_x),
+        }
     }
 }
 
