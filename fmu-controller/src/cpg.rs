@@ -33,6 +33,17 @@
 //! Runge-Kutta method at a fixed internal step, sub-stepping each communication step; it is
 //! kept as the literal reading of the report and as a cross-check of the closed form.
 //!
+//! # Foot-load feedback (closed loop)
+//!
+//! With a [`LoadFeedback`] whose gains are not both zero ([`Cpg::with_feedback`]), the foot
+//! loads given to [`Cpg::step_with_loads`] shape the oscillators: phase resetting at heel
+//! strike and an adaptive frequency (Righetti, Buchli and Ijspeert 2006), specified in
+//! `docs/closed-loop-cpg.md`. Both act through the same two flows above: a reset is a jump of
+//! one leg's phase between steps (the signals `y` stay where they are, their offsets from the
+//! curves absorb the jump), and the adaptive terms are rates held over a step (`ω` and a pull
+//! common to both legs), so the closed form stays exact between events. Without feedback
+//! (the default) none of it runs: the open-loop step is the same code as before.
+//!
 //! # Non-negativity of filtered gains
 //!
 //! The closed form shows that the filter does *not* preserve the sign of its inputs on its
@@ -99,7 +110,13 @@ impl PhaseOscillators {
     /// Phase rates `[φ̇_L, φ̇_R]` (rad/s) at phases `[φ_L, φ_R]`.
     #[inline]
     pub fn rates(&self, phases: [f64; 2]) -> [f64; 2] {
-        let omega = self.angular_frequency();
+        self.rates_at(self.angular_frequency(), phases)
+    }
+
+    /// [`Self::rates`] with the common rate `omega` (rad/s) in place of `ω = 2π·f`: the
+    /// closed loop's adapted frequency plus its pull.
+    #[inline]
+    pub fn rates_at(&self, omega: f64, phases: [f64; 2]) -> [f64; 2] {
         let [left, right] = phases;
         [
             omega + self.coupling * (right - left - PI).sin(),
@@ -136,6 +153,128 @@ pub enum CpgError {
     },
 }
 
+/// Why a closed-loop step could not run; it changed nothing.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum StepError {
+    #[error("foot load `grf_{leg}.y` = {value} N is not finite")]
+    NonFiniteLoad { leg: &'static str, value: f64 },
+}
+
+/// Foot-load feedback on the oscillators (`docs/closed-loop-cpg.md`): phase resetting at heel
+/// strike and an adaptive frequency. With both gains zero ([`Self::is_active`] false) the CPG
+/// is open loop, the other settings play no part.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct LoadFeedback {
+    /// Reset gain κ ∈ [0, 1]: at a heel strike the leg's phase moves by κ·wrap(φ* − φ), 1 a
+    /// full reset onto φ*.
+    pub reset_gain: f64,
+    /// φ* (rad): the phase a leg's heel strike is meant to come at. 0 is heel strike in the
+    /// curves' convention (Winter's cycle, 0 % = heel strike).
+    pub reset_phase: f64,
+    /// Adaptive-frequency gain ε ≥ 0 (1/s, Righetti et al.'s ε: rad/s of pull and rad/s² of
+    /// frequency change per unit of the dimensionless teaching signal).
+    pub adapt_gain: f64,
+    /// φ_F (rad): the phase of a leg at which its share of the load is meant to peak; the pull
+    /// vanishes on average when it does. Default 0.6π, mid-stance of a stance from 0 to 60 %.
+    pub adapt_phase: f64,
+    /// Bounds of the adapted frequency (Hz); the start frequency must lie within them.
+    pub frequency_min_hz: f64,
+    pub frequency_max_hz: f64,
+    /// N_th (N): a foot with at least this vertical load is loaded; an upward crossing is a heel
+    /// strike. It also floors the load sum the teaching signal is normalised by.
+    pub load_threshold: f64,
+}
+
+/// [`LoadFeedback::adapt_phase`]'s default (rad): 30 % of the cycle, mid-stance.
+pub const DEFAULT_ADAPT_PHASE: f64 = 0.6 * PI;
+
+/// A leg's heel strike re-arms this fraction of a period (at the present ω) after its last
+/// one, so that contact chatter does not count as strikes; half a cycle is shorter than any
+/// stride and longer than any bounce of the foot.
+pub const REFRACTORY_CYCLES: f64 = 0.5;
+
+impl Default for LoadFeedback {
+    /// Open loop: both gains zero; the others as documented, for when a gain is set.
+    fn default() -> Self {
+        Self {
+            reset_gain: 0.0,
+            reset_phase: 0.0,
+            adapt_gain: 0.0,
+            adapt_phase: DEFAULT_ADAPT_PHASE,
+            frequency_min_hz: 0.5,
+            frequency_max_hz: 1.3,
+            load_threshold: 50.0,
+        }
+    }
+}
+
+impl LoadFeedback {
+    /// Whether any feedback acts (a gain is not zero).
+    pub fn is_active(&self) -> bool {
+        self.reset_gain != 0.0 || self.adapt_gain != 0.0
+    }
+}
+
+/// The settings every closed-loop step relies on (the controller's `validate` checks the same
+/// with the FMU's names and ranges): gains finite, κ ∈ [0, 1], ε ≥ 0, finite phases, a positive
+/// threshold, 0 < f_min ≤ f ≤ f_max finite.
+fn check_feedback(feedback: &LoadFeedback, frequency_hz: f64) -> Result<(), CpgError> {
+    let f = feedback;
+    check("reset_gain", f.reset_gain, (0.0..=1.0).contains(&f.reset_gain), "must be in [0, 1]")?;
+    check("adapt_gain", f.adapt_gain, f.adapt_gain.is_finite() && f.adapt_gain >= 0.0, "must be finite and ≥ 0")?;
+    check("reset_phase", f.reset_phase, f.reset_phase.is_finite(), "must be finite")?;
+    check("adapt_phase", f.adapt_phase, f.adapt_phase.is_finite(), "must be finite")?;
+    check("load_threshold", f.load_threshold, f.load_threshold.is_finite() && f.load_threshold > 0.0, "must be finite and > 0")?;
+    let (lo, hi) = (f.frequency_min_hz, f.frequency_max_hz);
+    check("frequency_min", lo, lo.is_finite() && lo > 0.0, "must be finite and > 0")?;
+    check("frequency_max", hi, hi.is_finite() && hi >= lo, "must be finite and ≥ frequency_min")?;
+    check("frequency", frequency_hz, (lo..=hi).contains(&frequency_hz), "must lie within [frequency_min, frequency_max] with feedback on")
+}
+
+/// The closed loop's state besides the phases and signals (`docs/closed-loop-cpg.md`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+struct FeedbackState {
+    settings: LoadFeedback,
+    /// The adapted frequency f (Hz), ω = 2π·f, in `[f_min, f_max]`. Kept in Hz, as the open
+    /// loop's `cpg.frequency`, so that an unadapted ω is the open loop's to the bit.
+    frequency_hz: f64,
+    /// The pull `p` (rad/s) of the last step, common to both legs.
+    pull: f64,
+    /// Per leg: seen unloaded since its last strike (a strike needs an upward crossing; both
+    /// start disarmed, so the loads of the standing start are not strikes).
+    armed: [bool; 2],
+    /// Per leg: seconds left of the refractory period after its last strike.
+    refractory: [f64; 2],
+    /// Heel strikes counted (both legs), whether or not κ moved a phase.
+    strikes: u64,
+}
+
+impl FeedbackState {
+    fn new(settings: LoadFeedback, frequency_hz: f64) -> Self {
+        Self { settings, frequency_hz, pull: 0.0, armed: [false; 2], refractory: [0.0; 2], strikes: 0 }
+    }
+
+    /// Refuses a state (read back) that no step can continue from.
+    fn check(&self, frequency_hz: f64) -> Result<(), String> {
+        check_feedback(&self.settings, frequency_hz).map_err(|e| e.to_string())?;
+        let (lo, hi) = (self.settings.frequency_min_hz, self.settings.frequency_max_hz);
+        let finite = self.pull.is_finite() && self.refractory.iter().all(|r| r.is_finite() && *r >= 0.0);
+        if !((lo..=hi).contains(&self.frequency_hz) && finite) {
+            return Err(format!(
+                "feedback state: frequency {} Hz (bounds [{lo}, {hi}]), pull {} rad/s, refractory {:?} s must be finite, the frequency within its bounds",
+                self.frequency_hz, self.pull, self.refractory
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// `target − phase` wrapped into `[−π, π)` (rad): the shortest signed move onto `target`.
+#[inline]
+fn phase_error(target: f64, phase: f64) -> f64 {
+    wrap_phase(target - phase + PI, TAU) - PI
+}
+
 /// The oscillators, the shared curves and each leg's filtered signals.
 ///
 /// Read back from a serialized state through [`CpgFields`], which checks that the lanes fit
@@ -163,6 +302,9 @@ pub struct Cpg {
     lock_cotangent: f64,
     /// The decay factors of the last few step sizes, reused while the master keeps its step.
     decay: DecayCache,
+    /// The closed loop's state; `None`: open loop, the loads play no part.
+    #[serde(default)]
+    feedback: Option<FeedbackState>,
     /// RK4's stage buffers, kept between steps so that a step allocates nothing.
     #[serde(skip)]
     rk4_work: Rk4Scratch,
@@ -181,6 +323,8 @@ struct CpgFields {
     #[serde(with = "non_finite_as_text")]
     lock_cotangent: f64,
     decay: DecayCache,
+    #[serde(default)]
+    feedback: Option<FeedbackState>,
 }
 
 impl TryFrom<CpgFields> for Cpg {
@@ -193,6 +337,9 @@ impl TryFrom<CpgFields> for Cpg {
     /// slopes at the present phases, and the window hints are state.
     fn try_from(f: CpgFields) -> Result<Self, String> {
         check_settings(&f.oscillators, f.convergence, f.integrator).map_err(|e| e.to_string())?;
+        if let Some(feedback) = &f.feedback {
+            feedback.check(f.oscillators.frequency_hz)?;
+        }
         if !(f.phases.iter().chain(&f.rates_now).all(|x| x.is_finite()) && f.phases.iter().all(|p| (0.0..TAU).contains(p))) {
             return Err(format!("phases {:?} and rates {:?} must be finite, the phases in [0, 2π)", f.phases, f.rates_now));
         }
@@ -225,6 +372,7 @@ impl TryFrom<CpgFields> for Cpg {
             rates_now: f.rates_now,
             lock_cotangent: f.lock_cotangent,
             decay: f.decay,
+            feedback: f.feedback,
             rk4_work: Rk4Scratch::default(),
         })
     }
@@ -805,6 +953,7 @@ impl Cpg {
             rates_now: [0.0; 2],
             lock_cotangent: half_cotangent(wrap_phase(phases[1] - phases[0], TAU)),
             decay: DecayCache::new(&oscillators, convergence),
+            feedback: None,
             rk4_work: Rk4Scratch::default(),
         };
         cpg.evaluate_curves();
@@ -820,16 +969,52 @@ impl Cpg {
     /// Refreshes [`Self::rates_now`] at the present state: from `cot(ψ/2)` for the exact flow
     /// (no trigonometry), from the phases for RK4 (the same right-hand side it integrates).
     fn refresh_rates(&mut self) {
-        self.rates_now = match self.integrator {
+        self.rates_now = self.rates_at(self.oscillators.angular_frequency());
+    }
+
+    /// The phase rates at the present state with the common rate `omega` (rad/s).
+    #[inline]
+    fn rates_at(&self, omega: f64) -> [f64; 2] {
+        match self.integrator {
             Integrator::ExactFlow => {
-                let omega = self.oscillators.angular_frequency();
                 // φ̇_L = ω + K·sin(ψ − π) = ω − K·sin ψ, φ̇_R = ω + K·sin ψ.
                 let coupling_rate =
                     self.oscillators.coupling * sine_from_half_cotangent(self.lock_cotangent);
                 [omega - coupling_rate, omega + coupling_rate]
             }
-            Integrator::Rk4 { .. } => self.oscillators.rates(self.phases),
-        };
+            Integrator::Rk4 { .. } => self.oscillators.rates_at(omega, self.phases),
+        }
+    }
+
+    /// Adds foot-load feedback with `settings` (`docs/closed-loop-cpg.md`); settings with both
+    /// gains zero leave the CPG open loop, as it was. The start frequency must lie within the
+    /// settings' bounds.
+    pub fn with_feedback(mut self, settings: LoadFeedback) -> Result<Self, CpgError> {
+        if settings.is_active() {
+            check_feedback(&settings, self.oscillators.frequency_hz)?;
+            self.feedback = Some(FeedbackState::new(settings, self.oscillators.frequency_hz));
+        } else {
+            self.feedback = None;
+        }
+        Ok(self)
+    }
+
+    /// Whether foot-load feedback acts (see [`Self::with_feedback`]).
+    pub fn has_feedback(&self) -> bool {
+        self.feedback.is_some()
+    }
+
+    /// The present intrinsic frequency (Hz): the adapted one with feedback, else `cpg.frequency`.
+    pub fn frequency_now(&self) -> f64 {
+        match &self.feedback {
+            Some(feedback) => feedback.frequency_hz,
+            None => self.oscillators.frequency_hz,
+        }
+    }
+
+    /// Heel strikes the feedback has counted, both legs (0 in open loop).
+    pub fn heel_strikes(&self) -> u64 {
+        self.feedback.as_ref().map_or(0, |feedback| feedback.strikes)
     }
 
     /// Number of curves each leg follows.
@@ -899,10 +1084,14 @@ impl Cpg {
         }
     }
 
-    /// Advances phases and signals by `dt` seconds (`dt ≥ 0`; any size: RK4 sub-steps).
+    /// Advances phases and signals by `dt` seconds (`dt ≥ 0`; any size: RK4 sub-steps). With
+    /// feedback, the feet are taken as unloaded: [`Self::step_with_loads`] with zero loads.
     pub fn step(&mut self, dt: f64) {
         if dt <= 0.0 {
             return;
+        }
+        if self.feedback.is_some() {
+            return self.step_closed(dt, [0.0; 2]);
         }
         match self.integrator {
             Integrator::ExactFlow => self.step_exact(dt),
@@ -910,10 +1099,110 @@ impl Cpg {
         }
     }
 
+    /// Advances by `dt` seconds with the vertical foot loads `loads` (N, `[left, right]`) held
+    /// over the step. Without feedback the loads play no part: [`Self::step`], to the bit.
+    pub fn step_with_loads(&mut self, dt: f64, loads: [f64; 2]) -> Result<(), StepError> {
+        if self.feedback.is_none() {
+            self.step(dt);
+            return Ok(());
+        }
+        for (leg, value) in Leg::ALL.into_iter().zip(loads) {
+            if !value.is_finite() {
+                return Err(StepError::NonFiniteLoad { leg: leg.suffix(), value });
+            }
+        }
+        if dt > 0.0 {
+            self.step_closed(dt, loads);
+        }
+        Ok(())
+    }
+
+    /// One closed-loop step (`docs/closed-loop-cpg.md`, "Discretisation"): the heel-strike
+    /// rule on the loads at the step's start, the flow with `ω + p` held over the step, then
+    /// `ω`'s Euler update. Needs the feedback state and finite loads.
+    #[inline(never)]
+    fn step_closed(&mut self, dt: f64, loads: [f64; 2]) {
+        // A foot pulled off the ground (a negative reading) carries no load.
+        let loads = loads.map(|g| g.max(0.0));
+        self.heel_strike_rule(loads);
+        let Some(mut feedback) = self.feedback else {
+            return;
+        };
+        let settings = feedback.settings;
+        let pull = if settings.adapt_gain > 0.0 {
+            // Teaching signal: each leg's share of the load about one half, F_L = −F_R ∈ [−½, ½].
+            let total = (loads[0] + loads[1]).max(settings.load_threshold);
+            let share = (loads[0] - loads[1]) / (2.0 * total);
+            let eps = settings.adapt_gain;
+            let [left, right] = self.phases;
+            let left = -eps * share * (left - settings.adapt_phase).sin();
+            let right = eps * share * (right - settings.adapt_phase).sin();
+            0.5 * (left + right)
+        } else {
+            0.0
+        };
+        let omega = TAU * feedback.frequency_hz + pull;
+        match self.integrator {
+            Integrator::ExactFlow => self.flow_exact(dt, omega),
+            Integrator::Rk4 { max_step } => self.flow_rk4(dt, max_step, omega),
+        }
+        // ω̇ = p, in Hz; a zero pull leaves f as it is, to the bit.
+        let adapted = feedback.frequency_hz + dt * pull / TAU;
+        feedback.frequency_hz = adapted.clamp(settings.frequency_min_hz, settings.frequency_max_hz);
+        feedback.pull = pull;
+        feedback.refractory = feedback.refractory.map(|r| (r - dt).max(0.0));
+        self.rates_now = self.rates_at(TAU * feedback.frequency_hz + pull);
+        self.feedback = Some(feedback);
+    }
+
+    /// The heel-strike rule at the loads `loads` (N, ≥ 0) held over the coming step: a leg
+    /// loaded to the threshold, armed (seen unloaded since its last strike) and out of its
+    /// refractory period strikes; its phase jumps by κ·wrap(φ* − φ). The signals stay, so the
+    /// set-points move continuously; `cot(ψ/2)` and the curves follow the new phases.
+    fn heel_strike_rule(&mut self, loads: [f64; 2]) {
+        let Some(mut feedback) = self.feedback else {
+            return;
+        };
+        let settings = feedback.settings;
+        let mut phases = self.phases;
+        let mut jumped = false;
+        for leg in 0..2 {
+            if loads[leg] >= settings.load_threshold {
+                if feedback.armed[leg] && feedback.refractory[leg] <= 0.0 {
+                    feedback.strikes += 1;
+                    feedback.refractory[leg] = REFRACTORY_CYCLES / feedback.frequency_hz;
+                    if settings.reset_gain > 0.0 {
+                        let error = phase_error(settings.reset_phase, phases[leg]);
+                        phases[leg] = wrap_phase(phases[leg] + settings.reset_gain * error, TAU);
+                        jumped = true;
+                    }
+                }
+                // A strike needs the foot seen unloaded again first.
+                feedback.armed[leg] = false;
+            } else {
+                feedback.armed[leg] = true;
+            }
+        }
+        if jumped {
+            self.phases = phases;
+            self.lock_cotangent = half_cotangent(wrap_phase(phases[1] - phases[0], TAU));
+            // The offsets from the curves at the new phases absorb the jump (then decay as
+            // e^{−ct}): y itself does not move.
+            self.evaluate_curves();
+        }
+        self.feedback = Some(feedback);
+    }
+
     /// RK4 over `dt` in equal sub-steps of at most `max_step`. Kept out of [`Cpg::step`], so
     /// that the default exact flow's code stays as it is whatever RK4 needs.
     #[inline(never)]
     fn step_rk4_sub_stepped(&mut self, dt: f64, max_step: f64) {
+        self.flow_rk4(dt, max_step, self.oscillators.angular_frequency());
+        self.refresh_rates();
+    }
+
+    /// [`Self::step_rk4_sub_stepped`] with the common rate `omega` (rad/s), leaving the rates.
+    fn flow_rk4(&mut self, dt: f64, max_step: f64, omega: f64) {
         // The small relative slack keeps e.g. 1e-3 / 1e-4 from becoming 11 sub-steps.
         let count = ((dt / max_step) * (1.0 - 1e-12)).ceil().max(1.0);
         let sub_step = dt / count;
@@ -924,7 +1213,7 @@ impl Cpg {
             signals.copy_from_slice(self.lanes.leg(Lane::Signal, leg));
         }
         for _ in 0..count as u64 {
-            self.step_rk4(sub_step, state, stages);
+            self.step_rk4(sub_step, omega, state, stages);
         }
         for (leg, signals) in state.signals.iter().enumerate() {
             self.lanes.leg_mut(Lane::Signal, leg).copy_from_slice(signals);
@@ -932,7 +1221,6 @@ impl Cpg {
         self.phases = state.phases.map(|p| wrap_phase(p, TAU));
         self.rk4_work.keep(work);
         self.evaluate_curves();
-        self.refresh_rates();
     }
 
     /// The closed-form flow: phases exactly, then `y ← curve(φ') + (y − curve(φ))·e^{−c·dt}`.
@@ -941,6 +1229,14 @@ impl Cpg {
     /// as [`PhaseOscillators::advance_exact`], which needs a sine, a cosine and an `atan2` per
     /// step instead of one `atan`); the decay factors are computed once per step size.
     fn step_exact(&mut self, dt: f64) {
+        self.flow_exact(dt, self.oscillators.angular_frequency());
+        self.refresh_rates();
+    }
+
+    /// [`Self::step_exact`] with the common rate `omega` (rad/s) in place of `ω = 2π·f`,
+    /// leaving the rates: the mean phase advances by `omega·dt`, the rest is unchanged.
+    #[inline(always)]
+    fn flow_exact(&mut self, dt: f64, omega: f64) {
         let decay = self.decay.get(&self.oscillators, self.convergence, dt);
         // +∞ (in phase) stays +∞ also when the factor underflows to 0.
         if self.lock_cotangent.is_finite() {
@@ -952,7 +1248,7 @@ impl Cpg {
         // The signed change of ψ, taken the short way round: the wrapped phases and
         // cot(ψ/2) may disagree by rounding about which side of ψ = 0 the difference lies.
         let change = wrap_phase(new_difference - wrap_phase(right - left, TAU) + PI, TAU) - PI;
-        let drift = self.oscillators.angular_frequency() * dt;
+        let drift = omega * dt;
         let new = [
             wrap_phase(left + drift - 0.5 * change, TAU),
             wrap_phase(right + drift + 0.5 * change, TAU),
@@ -962,12 +1258,11 @@ impl Cpg {
         }
         self.lanes.advance(new, decay.filter);
         self.phases = new;
-        self.refresh_rates();
     }
 
     /// Right-hand side of the joint ODE at `state` into `rate`.
-    fn rk4_rate(&self, state: &Rk4State, rate: &mut Rk4State) {
-        rate.phases = self.oscillators.rates(state.phases);
+    fn rk4_rate(&self, omega: f64, state: &Rk4State, rate: &mut Rk4State) {
+        rate.phases = self.oscillators.rates_at(omega, state.phases);
         for leg in 0..2 {
             let (phase, phase_rate) = (state.phases[leg], rate.phases[leg]);
             for ((out, &y), curve) in rate.signals[leg]
@@ -983,7 +1278,7 @@ impl Cpg {
 
     /// One classical RK4 step of the joint ODE (φ_L, φ_R, y_L…, y_R…) from `state`; `work` is
     /// scratch space: the stage point and the four stage rates.
-    fn step_rk4(&self, dt: f64, state: &mut Rk4State, work: &mut [Rk4State; 5]) {
+    fn step_rk4(&self, dt: f64, omega: f64, state: &mut Rk4State, work: &mut [Rk4State; 5]) {
         let [point, k1, k2, k3, k4] = work;
         let base = &*state;
         let stage = |point: &mut Rk4State, rate: &Rk4State, scale: f64| {
@@ -998,13 +1293,13 @@ impl Cpg {
                 }
             }
         };
-        self.rk4_rate(base, k1);
+        self.rk4_rate(omega, base, k1);
         stage(point, k1, 0.5 * dt);
-        self.rk4_rate(point, k2);
+        self.rk4_rate(omega, point, k2);
         stage(point, k2, 0.5 * dt);
-        self.rk4_rate(point, k3);
+        self.rk4_rate(omega, point, k3);
         stage(point, k3, dt);
-        self.rk4_rate(point, k4);
+        self.rk4_rate(omega, point, k4);
         let sixth = dt / 6.0;
         for (leg, leg_signals) in state.signals.iter_mut().enumerate() {
             state.phases[leg] += sixth
@@ -1598,5 +1893,364 @@ mod tests {
                 initial: 1
             }
         );
+    }
+
+    // ---- Foot-load feedback (docs/closed-loop-cpg.md)
+
+    /// A deterministic pseudo-random number in [0, 1) (xorshift), for load signals.
+    fn noise(seed: &mut u64) -> f64 {
+        *seed ^= *seed << 13;
+        *seed ^= *seed >> 7;
+        *seed ^= *seed << 17;
+        (*seed >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    fn with_feedback(integrator: Integrator, phases: [f64; 2], feedback: LoadFeedback) -> Cpg {
+        cpg(integrator, phases).with_feedback(feedback).unwrap()
+    }
+
+    fn reset(gain: f64) -> LoadFeedback {
+        LoadFeedback { reset_gain: gain, ..LoadFeedback::default() }
+    }
+
+    /// Every bit of the state the outputs are computed from.
+    fn state_bits(cpg: &Cpg) -> Vec<u64> {
+        let lanes = [Lane::Signal, Lane::Value, Lane::Slope].into_iter().flat_map(|lane| cpg.lanes.lane(lane).to_vec());
+        cpg.phases.into_iter().chain(cpg.rates_now).chain([cpg.lock_cotangent]).chain(lanes).map(f64::to_bits).collect()
+    }
+
+    /// All gains zero: no feedback state, and any loads (here random, up to 2 kN, some
+    /// negative) give the open-loop trajectory bit for bit, with either integrator.
+    #[test]
+    fn zero_gains_are_the_open_loop_bit_for_bit_whatever_the_loads() {
+        let settings = LoadFeedback { reset_phase: 1.0, adapt_phase: 2.0, load_threshold: 10.0, ..LoadFeedback::default() };
+        assert!(!settings.is_active());
+        for integrator in [Integrator::ExactFlow, Integrator::Rk4 { max_step: 1e-4 }] {
+            let mut open = cpg(integrator, [0.4, 2.0]);
+            let mut fed = with_feedback(integrator, [0.4, 2.0], settings);
+            assert!(!fed.has_feedback());
+            let mut seed = 0x1234_5678_9abc_def1_u64;
+            for k in 0..20_000 {
+                let dt = if k % 5 == 2 { 2e-3 } else { 1e-3 };
+                let loads = [2000.0 * noise(&mut seed) - 100.0, 2000.0 * noise(&mut seed) - 100.0];
+                open.step(dt);
+                fed.step_with_loads(dt, loads).unwrap();
+                assert_eq!(state_bits(&fed), state_bits(&open), "{integrator:?} step {k}");
+            }
+            assert_eq!((fed.frequency_now(), fed.heel_strikes()), (1.0, 0));
+        }
+    }
+
+    /// With gains set but no event and no pull (loads below the threshold; or equal on both
+    /// feet, which teach nothing), the closed-loop path is the open-loop flow to the bit: the
+    /// feedback adds nothing between its events. Strikes are still counted.
+    #[test]
+    fn closed_loop_between_events_is_the_open_loop_flow_bit_for_bit() {
+        let cases = [
+            (LoadFeedback { reset_gain: 1.0, ..LoadFeedback::default() }, false),
+            (LoadFeedback { adapt_gain: 5.0, ..LoadFeedback::default() }, true),
+        ];
+        for integrator in [Integrator::ExactFlow, Integrator::Rk4 { max_step: 1e-4 }] {
+            for (settings, equal_loads) in cases {
+                let mut open = cpg(integrator, [0.4, 2.0]);
+                let mut fed = with_feedback(integrator, [0.4, 2.0], settings);
+                let mut seed = 0x0bad_cafe_u64;
+                for k in 0..5000 {
+                    let loads = if equal_loads {
+                        // Steps of 0 and 800 N, on both feet at once: strikes without a pull.
+                        [800.0 * ((k / 700) % 2) as f64; 2]
+                    } else {
+                        [49.0 * noise(&mut seed), 49.0 * noise(&mut seed)]
+                    };
+                    open.step(1e-3);
+                    fed.step_with_loads(1e-3, loads).unwrap();
+                    assert_eq!(state_bits(&fed), state_bits(&open), "{integrator:?} {settings:?} step {k}");
+                }
+                assert_eq!(fed.frequency_now(), 1.0);
+                // Landings at 0.7, 2.1, 3.5 and 4.9 s, on both feet.
+                assert_eq!(fed.heel_strikes(), if equal_loads { 2 * 4 } else { 0 }, "{settings:?}");
+            }
+        }
+    }
+
+    /// Runs `cpg` unloaded for `seconds` (which arms both legs).
+    fn unloaded(cpg: &mut Cpg, seconds: f64) {
+        for _ in 0..(seconds / 1e-3).round() as usize {
+            cpg.step_with_loads(1e-3, [0.0; 2]).unwrap();
+        }
+    }
+
+    /// A heel strike with gain 1 puts the striking leg's phase on the target to rounding, with
+    /// gain 0.5 halfway there; the signals do not move (the offsets take the jump), the other
+    /// leg is untouched at the strike, and `cot(ψ/2)` and the curves follow the new phases.
+    #[test]
+    fn phase_resetting_moves_the_striking_leg_by_the_gain_times_its_error() {
+        for integrator in [Integrator::ExactFlow, Integrator::Rk4 { max_step: 1e-4 }] {
+            for (gain, target) in [(1.0, 0.0), (0.5, 0.0), (1.0, 5.5), (0.25, 3.0)] {
+                let settings = LoadFeedback { reset_gain: gain, reset_phase: target, ..LoadFeedback::default() };
+                let mut cpg = with_feedback(integrator, [0.0, PI], settings);
+                unloaded(&mut cpg, 1.3);
+                let before = cpg.clone();
+                let error_before = phase_error(target, before.phase(Leg::Left));
+                assert!(error_before.abs() > 0.5, "a strike off target: {error_before}");
+                cpg.heel_strike_rule([600.0, 0.0]);
+                let error_after = phase_error(target, cpg.phase(Leg::Left));
+                assert!(
+                    (error_after - (1.0 - gain) * error_before).abs() < 1e-14,
+                    "{integrator:?} gain {gain}: error {error_before} → {error_after}"
+                );
+                assert_eq!(cpg.phase(Leg::Right), before.phase(Leg::Right));
+                assert_eq!(cpg.heel_strikes(), 1);
+                for leg in Leg::ALL {
+                    for c in 0..cpg.curve_count() {
+                        assert_eq!(cpg.signal(leg, c), before.signal(leg, c), "y is continuous");
+                        let (value, _) = cpg.curve(c).value_and_derivative(cpg.phase(leg));
+                        assert_eq!(cpg.lanes.leg(Lane::Value, leg.index())[c], value);
+                    }
+                }
+                let expected_lock = half_cotangent(wrap_phase(cpg.phase(Leg::Right) - cpg.phase(Leg::Left), TAU));
+                assert_eq!(cpg.lock_cotangent, expected_lock);
+            }
+        }
+    }
+
+    /// Through `step_with_loads`: the strike's step ends one step's flow past the target, and
+    /// the set-points stay continuous across it (no jump larger than a step's motion).
+    #[test]
+    fn a_strike_through_the_step_lands_on_the_target_and_keeps_the_signals_continuous() {
+        let mut cpg = with_feedback(Integrator::ExactFlow, [0.0, PI], reset(1.0));
+        unloaded(&mut cpg, 1.3);
+        let before: Vec<f64> = (0..3).map(|c| cpg.signal(Leg::Left, c)).collect();
+        let h = 1e-3;
+        cpg.step_with_loads(h, [600.0, 0.0]).unwrap();
+        // φ̇_L = ω − K·sin ψ: at most (2π + 1.5)·h past the target.
+        let moved = phase_error(cpg.phase(Leg::Left), 0.0);
+        assert!(moved > 0.0 && moved < (TAU + 1.5) * h, "{moved}");
+        for (c, y0) in before.into_iter().enumerate() {
+            // The curves' slopes times φ̇ plus the filter's pull c·(curve − y): well under 1 a step.
+            let y = cpg.signal(Leg::Left, c);
+            assert!((y - y0).abs() < 2.0, "curve {c}: {y0} → {y}");
+        }
+    }
+
+    /// After a left leg's full reset the coupling restores the half-cycle lock: the right leg
+    /// follows by half the jump and the left keeps the other half (the mean phase moves by
+    /// κ·error/2), against an open-loop twin.
+    #[test]
+    fn the_other_leg_follows_a_reset_through_the_coupling() {
+        let mut closed = with_feedback(Integrator::ExactFlow, [0.0, PI], reset(1.0));
+        let mut open = cpg(Integrator::ExactFlow, [0.0, PI]);
+        unloaded(&mut closed, 1.3);
+        unloaded(&mut open, 1.3);
+        let jump = phase_error(0.0, closed.phase(Leg::Left));
+        // The left foot lands and stays loaded (one strike); K = 1.5: the lock error decays
+        // as e^{−3t}.
+        for _ in 0..6000 {
+            closed.step_with_loads(1e-3, [600.0, 0.0]).unwrap();
+            open.step(1e-3);
+        }
+        assert_eq!(closed.heel_strikes(), 1);
+        assert!(locking_error(closed.phases()) < 1e-6, "{:?}", closed.phases());
+        for leg in Leg::ALL {
+            let shift = phase_error(closed.phase(leg), open.phase(leg));
+            assert!((shift - 0.5 * jump).abs() < 1e-6, "{leg:?}: {shift} against half of {jump}");
+        }
+    }
+
+    /// Contact chatter: a foot that bounces off and back within the refractory half cycle
+    /// strikes once; after it, a new landing strikes again; a load held on through the end of
+    /// the refractory period is no strike (the foot must be seen unloaded first); and the
+    /// standing start, both feet loaded, is none either.
+    #[test]
+    fn chatter_within_the_refractory_period_does_not_re_trigger() {
+        let mut cpg = with_feedback(Integrator::ExactFlow, [0.0, PI], reset(1.0));
+        let run = |cpg: &mut Cpg, seconds: f64, loads: &dyn Fn(usize) -> [f64; 2]| {
+            for k in 0..(seconds / 1e-3).round() as usize {
+                cpg.step_with_loads(1e-3, loads(k)).unwrap();
+            }
+        };
+        run(&mut cpg, 0.5, &|_| [400.0, 400.0]);
+        assert_eq!(cpg.heel_strikes(), 0, "standing is no strike");
+        run(&mut cpg, 0.2, &|_| [0.0, 400.0]);
+        // Landing with bounces: 20 ms on, 10 ms off, for 0.3 s (within half a cycle at 1 Hz).
+        run(&mut cpg, 0.3, &|k| [if k % 30 < 20 { 500.0 } else { 10.0 }, 400.0]);
+        assert_eq!(cpg.heel_strikes(), 1);
+        let after_first = cpg.phase(Leg::Left);
+        // Held on past the refractory period: no strike.
+        run(&mut cpg, 0.4, &|_| [500.0, 400.0]);
+        assert_eq!(cpg.heel_strikes(), 1);
+        assert_ne!(cpg.phase(Leg::Left), after_first);
+        // Lifted and landed again: a strike.
+        run(&mut cpg, 0.1, &|_| [0.0, 400.0]);
+        run(&mut cpg, 1e-3, &|_| [500.0, 400.0]);
+        assert_eq!(cpg.heel_strikes(), 2);
+        assert!(phase_error(0.0, cpg.phase(Leg::Left)).abs() < (TAU + 1.5) * 1e-3, "{}", cpg.phase(Leg::Left));
+    }
+
+    /// Loads of a walker whose gait runs at `f_in` Hz: each foot's share of the weight W varies
+    /// as `(1 ± cos(θ − φ_F))/2`, θ = 2π·f_in·t (the left foot's load share peaks at θ = φ_F).
+    fn sinusoidal_loads(t: f64, f_in: f64) -> [f64; 2] {
+        let weight = 700.0;
+        let c = (TAU * f_in * t - DEFAULT_ADAPT_PHASE).cos();
+        [0.5 * weight * (1.0 + c), 0.5 * weight * (1.0 - c)]
+    }
+
+    /// Loads of a stance of 60 % of the cycle on each foot, weight shared in double support
+    /// (ramps of 10 % at either end), the left's heel strike at θ = 0.
+    fn stance_loads(t: f64, f_in: f64) -> [f64; 2] {
+        let weight = 700.0;
+        let leg = |cycle: f64| -> f64 {
+            let x = cycle.rem_euclid(1.0);
+            if x < 0.1 { x / 0.1 } else if x < 0.5 { 1.0 } else if x < 0.6 { (0.6 - x) / 0.1 } else { 0.0 }
+        };
+        let cycle = f_in * t;
+        [weight * leg(cycle), weight * leg(cycle + 0.5)].map(|g| g.min(weight))
+    }
+
+    /// Righetti, Buchli and Ijspeert's result: fed a periodic teaching signal, the adaptive
+    /// oscillator's frequency converges to the signal's. From 1 Hz to inputs of 0.8 and 1.2 Hz
+    /// (inside the bounds [0.5, 1.3]), with sinusoidal and with stance-shaped loads, ε = 2: the
+    /// mean frequency over 60-80 s is within 0.001 Hz of the input's. It keeps a ripple at
+    /// twice the gait frequency (the teaching product's second harmonic: ω̇ oscillates by ε/4
+    /// rad/s² at 2ω, so f by ε/(32π²·f) Hz, 0.008 Hz at 0.8 Hz), within 0.02 Hz.
+    #[test]
+    fn adaptive_frequency_converges_to_the_frequency_of_the_loads() {
+        let settings = LoadFeedback { adapt_gain: 2.0, ..LoadFeedback::default() };
+        for f_in in [0.8, 1.2] {
+            for (shape, loads) in [("sine", sinusoidal_loads as fn(f64, f64) -> [f64; 2]), ("stance", stance_loads)] {
+                let mut cpg = with_feedback(Integrator::ExactFlow, [0.0, PI], settings);
+                let h = 1e-3;
+                let (mut worst, mut sum) = (0.0f64, 0.0);
+                for k in 0..80_000 {
+                    cpg.step_with_loads(h, loads(k as f64 * h, f_in)).unwrap();
+                    if k >= 60_000 {
+                        worst = worst.max((cpg.frequency_now() - f_in).abs());
+                        sum += cpg.frequency_now();
+                    }
+                }
+                let mean = sum / 20_000.0;
+                assert!((mean - f_in).abs() < 1e-3, "{shape} at {f_in} Hz: mean {mean} Hz");
+                assert!(worst < 0.02, "{shape} at {f_in} Hz: off by up to {worst} Hz");
+            }
+        }
+    }
+
+    /// Loads of a gait faster than the upper bound: the frequency climbs to it and stays
+    /// within the bounds.
+    #[test]
+    fn adapted_frequency_stays_within_its_bounds() {
+        let settings = LoadFeedback { adapt_gain: 5.0, frequency_max_hz: 1.1, ..LoadFeedback::default() };
+        let mut cpg = with_feedback(Integrator::ExactFlow, [0.0, PI], settings);
+        let (mut lowest, mut highest) = (f64::INFINITY, 0.0f64);
+        for k in 0..40_000 {
+            cpg.step_with_loads(1e-3, sinusoidal_loads(k as f64 * 1e-3, 1.25)).unwrap();
+            lowest = lowest.min(cpg.frequency_now());
+            highest = highest.max(cpg.frequency_now());
+        }
+        assert_eq!(highest, 1.1);
+        assert!(lowest >= 0.5, "{lowest}");
+        assert!(cpg.phase_rates().iter().all(|r| r.is_finite()));
+    }
+
+    /// A non-finite load is refused with its name and changes nothing; open loop it plays no
+    /// part (as today's controller, which has no such input).
+    #[test]
+    fn non_finite_loads_are_refused_only_with_feedback() {
+        let mut closed = with_feedback(Integrator::ExactFlow, [0.0, PI], reset(0.5));
+        closed.step_with_loads(1e-3, [0.0, 0.0]).unwrap();
+        let before = closed.clone();
+        for (loads, leg) in [([f64::NAN, 0.0], "l"), ([0.0, f64::INFINITY], "r"), ([f64::NEG_INFINITY, f64::NAN], "l")] {
+            let error = closed.step_with_loads(1e-3, loads).unwrap_err();
+            let value = if leg == "l" { loads[0] } else { loads[1] };
+            assert!(
+                matches!(error, StepError::NonFiniteLoad { leg: l, value: v } if l == leg && v.to_bits() == value.to_bits()),
+                "{error:?}"
+            );
+            assert!(error.to_string().contains(&format!("grf_{leg}.y")), "{error}");
+            assert_eq!(closed, before);
+        }
+        let mut open = cpg(Integrator::ExactFlow, [0.0, PI]);
+        let mut twin = open.clone();
+        open.step_with_loads(1e-3, [f64::NAN, f64::INFINITY]).unwrap();
+        twin.step(1e-3);
+        assert_eq!(state_bits(&open), state_bits(&twin));
+    }
+
+    /// Bad feedback settings are refused by name when feedback is added (and when a state with
+    /// them is read back); settings with zero gains are not checked by the CPG (the
+    /// controller's validation checks every value).
+    #[test]
+    fn invalid_feedback_settings_are_refused_with_their_name() {
+        let refused = |settings: LoadFeedback| match cpg(Integrator::ExactFlow, [0.0, PI]).with_feedback(settings) {
+            Err(CpgError::InvalidSetting { name, .. }) => name,
+            other => panic!("{settings:?} accepted: {other:?}"),
+        };
+        let on = reset(0.5);
+        assert_eq!(refused(LoadFeedback { reset_gain: 1.5, ..on }), "reset_gain");
+        assert_eq!(refused(LoadFeedback { reset_gain: f64::NAN, adapt_gain: 1.0, ..on }), "reset_gain");
+        assert_eq!(refused(LoadFeedback { adapt_gain: -1.0, ..on }), "adapt_gain");
+        assert_eq!(refused(LoadFeedback { adapt_gain: f64::INFINITY, ..on }), "adapt_gain");
+        assert_eq!(refused(LoadFeedback { load_threshold: 0.0, ..on }), "load_threshold");
+        assert_eq!(refused(LoadFeedback { reset_phase: f64::NAN, ..on }), "reset_phase");
+        assert_eq!(refused(LoadFeedback { frequency_min_hz: 0.0, ..on }), "frequency_min");
+        assert_eq!(refused(LoadFeedback { frequency_max_hz: 0.4, ..on }), "frequency_max");
+        assert_eq!(refused(LoadFeedback { frequency_min_hz: 1.1, ..on }), "frequency");
+        let off = cpg(Integrator::ExactFlow, [0.0, PI]).with_feedback(LoadFeedback { load_threshold: -1.0, ..LoadFeedback::default() });
+        assert!(!off.unwrap().has_feedback());
+    }
+
+    /// The closed loop's state survives a JSON round trip (an FMU state) and continues bit for
+    /// bit; a damaged one is refused when read.
+    #[test]
+    fn closed_loop_states_round_trip_and_damaged_ones_are_refused() {
+        let settings = LoadFeedback { reset_gain: 0.7, adapt_gain: 3.0, ..LoadFeedback::default() };
+        let mut cpg = with_feedback(Integrator::ExactFlow, [0.0, PI], settings);
+        for k in 0..1700 {
+            cpg.step_with_loads(1e-3, stance_loads(k as f64 * 1e-3, 1.1)).unwrap();
+        }
+        assert!(cpg.heel_strikes() >= 2 && cpg.frequency_now() != 1.0);
+        let json = serde_json::to_value(&cpg).unwrap();
+        let mut back: Cpg = serde_json::from_value(json.clone()).unwrap();
+        assert_eq!(back, cpg);
+        for k in 1700..3000 {
+            let loads = stance_loads(k as f64 * 1e-3, 1.1);
+            cpg.step_with_loads(1e-3, loads).unwrap();
+            back.step_with_loads(1e-3, loads).unwrap();
+        }
+        assert_eq!(state_bits(&back), state_bits(&cpg));
+        assert_eq!((back.frequency_now(), back.heel_strikes()), (cpg.frequency_now(), cpg.heel_strikes()));
+        for (field, value) in [("frequency_hz", 2.0), ("refractory", -1.0), ("pull", f64::NAN)] {
+            let mut edited = json.clone();
+            edited["feedback"][field] = if field == "refractory" { serde_json::json!([value, 0.0]) } else { serde_json::json!(value) };
+            assert!(serde_json::from_value::<Cpg>(edited).is_err(), "{field} = {value}");
+        }
+        let mut edited = json;
+        edited["feedback"]["settings"]["reset_gain"] = 2.0.into();
+        let error = serde_json::from_value::<Cpg>(edited).unwrap_err().to_string();
+        assert!(error.contains("reset_gain"), "{error}");
+    }
+
+    /// RK4 integrates the same closed loop (the same events, the same held rates) and agrees
+    /// with the exact flow to its accuracy.
+    #[test]
+    fn rk4_and_the_exact_flow_agree_in_closed_loop() {
+        let settings = LoadFeedback { reset_gain: 0.8, adapt_gain: 3.0, ..LoadFeedback::default() };
+        let mut exact = with_feedback(Integrator::ExactFlow, [0.3, 2.0], settings);
+        let mut rk4 = with_feedback(Integrator::Rk4 { max_step: 1e-4 }, [0.3, 2.0], settings);
+        for k in 0..5000 {
+            let loads = stance_loads(k as f64 * 1e-3, 0.9);
+            exact.step_with_loads(1e-3, loads).unwrap();
+            rk4.step_with_loads(1e-3, loads).unwrap();
+        }
+        assert_eq!(exact.heel_strikes(), rk4.heel_strikes());
+        assert!(exact.heel_strikes() >= 8, "{}", exact.heel_strikes());
+        assert!((exact.frequency_now() - rk4.frequency_now()).abs() < 1e-9);
+        for leg in Leg::ALL {
+            assert!(phase_error(exact.phase(leg), rk4.phase(leg)).abs() < 1e-9);
+            for c in 0..3 {
+                let (a, b) = (exact.signal(leg, c), rk4.signal(leg, c));
+                assert!((a - b).abs() < 1e-6 * (1.0 + b.abs()), "{leg:?} {c}: {a} vs {b}");
+            }
+        }
     }
 }

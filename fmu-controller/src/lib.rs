@@ -6,7 +6,9 @@
 //! * [`pchip`]: periodic monotone cubic Hermite curves of the gait phase (no overshoot, C1
 //!   across φ = 0), one per joint type and quantity: reference angle, stiffness, damping.
 //! * [`cpg`]: the two coupled leg oscillators (phase locking at π) and the first-order
-//!   filters (Eq. 6) that carry each curve to its joint, starting from the standing posture.
+//!   filters (Eq. 6) that carry each curve to its joint, starting from the standing posture;
+//!   optionally closed by the foot loads (phase resetting, adaptive frequency:
+//!   `docs/closed-loop-cpg.md`).
 //! * [`impedance`]: the torque law τ = −[k(θ − θ_ref) + b(θ̇ − θ̇_ref)] with k, b ≥ 0.
 //! * [`params`]: the 72 optimised knot coordinates, their names, bounds, defaults and JSON form.
 //! * [`normative`]: Winter's normative gait, source of the default reference curves.
@@ -26,6 +28,7 @@ use std::f64::consts::{PI, TAU};
 use serde::{Deserialize, Serialize};
 
 use cpg::{Cpg, Integrator, Leg, PhaseOscillators};
+pub use cpg::{LoadFeedback, StepError};
 use impedance::JointReference;
 use params::{ControllerParams, Curve, Joint, ParamError, MAX_DAMPING, MAX_STIFFNESS};
 use pchip::{PchipError, PeriodicPchip};
@@ -64,6 +67,16 @@ pub mod limits {
     pub const DAMPING: (f64, f64) = (0.0, super::MAX_DAMPING);
     /// RK4 internal step (s).
     pub const SOLVER_STEP: (f64, f64) = (1e-7, 1.0);
+    /// Phase-reset gain κ (1 = full reset).
+    pub const RESET_GAIN: (f64, f64) = (0.0, 1.0);
+    /// Adaptive-frequency gain ε (1/s); the explicit update of ω stays far inside its
+    /// stability limit (ε·h ≪ 1) at any communication step up to 10 ms.
+    pub const ADAPT_GAIN: (f64, f64) = (0.0, 100.0);
+    /// Bounds of the adapted frequency (Hz): above zero, so that the refractory half period
+    /// stays finite.
+    pub const ADAPT_FREQUENCY_HZ: (f64, f64) = (0.1, 10.0);
+    /// Heel-strike load threshold (N); must also be > 0.
+    pub const LOAD_THRESHOLD: (f64, f64) = (0.0, 1e4);
 }
 
 /// Settings of the oscillators and filters (SPEC 3.3).
@@ -136,6 +149,9 @@ pub struct ControllerConfig {
     pub cpg: CpgSettings,
     pub standing: StandingPosture,
     pub integrator: Integrator,
+    /// Foot-load feedback; the default (gains zero) is open loop. Absent from older files.
+    #[serde(default)]
+    pub feedback: LoadFeedback,
 }
 
 /// Why a controller could not be built. Setting names are the FMU's variable names.
@@ -156,6 +172,14 @@ pub enum ConfigError {
         curve: Curve,
         source: PchipError,
     },
+    #[error("`{name}` = {value} must be > 0")]
+    NotPositive { name: String, value: f64 },
+    #[error("`cpg.adapt.frequency_min` = {min} Hz exceeds `cpg.adapt.frequency_max` = {max} Hz")]
+    FrequencyBounds { min: f64, max: f64 },
+    #[error(
+        "`cpg.frequency` = {frequency} Hz lies outside [`cpg.adapt.frequency_min`, `cpg.adapt.frequency_max`] = [{min}, {max}] Hz, which bound the adapted frequency once a feedback gain is set"
+    )]
+    FrequencyOutsideAdaptation { frequency: f64, min: f64, max: f64 },
     /// Not reached after [`ControllerConfig::validate`], which checks the same settings.
     #[error(transparent)]
     Cpg(#[from] cpg::CpgError),
@@ -202,6 +226,7 @@ impl ControllerConfig {
                 limits::DAMPING,
             )?;
         }
+        self.validate_feedback()?;
         if let Integrator::Rk4 { max_step } = self.integrator {
             // Keep RK4 inside its stability region on the real axis (|λ·h| < 2.78) for the
             // filter (λ = −c) and the phase locking (λ = −2K), with margin.
@@ -219,6 +244,33 @@ impl ControllerConfig {
                     limits::SOLVER_STEP.1.min(stable_step),
                 ),
             )?;
+        }
+        Ok(())
+    }
+}
+
+impl ControllerConfig {
+    /// The feedback settings, checked whether or not a gain is set (a bad value is a mistake
+    /// either way); `cpg.frequency` must lie within the adaptation bounds only once one is.
+    fn validate_feedback(&self) -> Result<(), ConfigError> {
+        let f = &self.feedback;
+        check_range("cpg.reset.gain", f.reset_gain, limits::RESET_GAIN)?;
+        check_range("cpg.reset.phase", f.reset_phase, limits::PHASE)?;
+        check_range("cpg.adapt.gain", f.adapt_gain, limits::ADAPT_GAIN)?;
+        check_range("cpg.adapt.phase", f.adapt_phase, limits::PHASE)?;
+        check_range("cpg.adapt.frequency_min", f.frequency_min_hz, limits::ADAPT_FREQUENCY_HZ)?;
+        check_range("cpg.adapt.frequency_max", f.frequency_max_hz, limits::ADAPT_FREQUENCY_HZ)?;
+        check_range("cpg.load_threshold", f.load_threshold, limits::LOAD_THRESHOLD)?;
+        if f.load_threshold <= 0.0 {
+            return Err(ConfigError::NotPositive { name: "cpg.load_threshold".into(), value: f.load_threshold });
+        }
+        let (min, max) = (f.frequency_min_hz, f.frequency_max_hz);
+        if min > max {
+            return Err(ConfigError::FrequencyBounds { min, max });
+        }
+        let frequency = self.cpg.frequency_hz;
+        if f.is_active() && !(min..=max).contains(&frequency) {
+            return Err(ConfigError::FrequencyOutsideAdaptation { frequency, min, max });
         }
         Ok(())
     }
@@ -336,13 +388,38 @@ impl Controller {
             curves,
             [config.cpg.phase_l0, config.cpg.phase_r0],
             &initial,
-        )?;
+        )?
+        .with_feedback(config.feedback)?;
         Ok(Self { cpg })
     }
 
-    /// Advances the CPG by `dt` seconds (inputs play no part: the CPG is open loop).
+    /// Advances the CPG by `dt` seconds. Open loop the inputs play no part; with feedback the
+    /// feet count as unloaded ([`Self::step_with_loads`] with zero loads).
     pub fn step(&mut self, dt: f64) {
         self.cpg.step(dt);
+    }
+
+    /// Advances the CPG by `dt` seconds with the vertical foot loads `loads` (N, `[left,
+    /// right]`: the body's `grf_l.y`, `grf_r.y`) held over the step. Open loop (all feedback
+    /// gains zero) the loads play no part: [`Self::step`], bit for bit. With feedback a
+    /// non-finite load is refused and the step not taken.
+    pub fn step_with_loads(&mut self, dt: f64, loads: [f64; 2]) -> Result<(), StepError> {
+        self.cpg.step_with_loads(dt, loads)
+    }
+
+    /// Whether foot-load feedback acts (a feedback gain is set).
+    pub fn has_feedback(&self) -> bool {
+        self.cpg.has_feedback()
+    }
+
+    /// The CPG's present intrinsic frequency (Hz): adapted with feedback, else `cpg.frequency`.
+    pub fn frequency_now(&self) -> f64 {
+        self.cpg.frequency_now()
+    }
+
+    /// Heel strikes counted by the feedback, both legs (0 in open loop).
+    pub fn heel_strikes(&self) -> u64 {
+        self.cpg.heel_strikes()
     }
 
     /// Whether the CPG state (phases, rates, filtered signals) is finite.
@@ -520,6 +597,106 @@ mod tests {
         assert!(Controller::new(&config).is_ok());
     }
 
+    /// All feedback gains zero (the default), whatever the other feedback settings: the
+    /// controller fed loads (random, up to 3 kN, some negative or non-finite) gives the
+    /// open-loop set-points and phases bit for bit over a 20 s run.
+    #[test]
+    fn zero_feedback_gains_reproduce_the_open_loop_controller_bit_for_bit() {
+        let feedback = LoadFeedback { load_threshold: 5.0, reset_phase: 2.0, frequency_max_hz: 9.0, ..LoadFeedback::default() };
+        let config = ControllerConfig { feedback, ..ControllerConfig::default() };
+        let mut open = Controller::new(&ControllerConfig::default()).unwrap();
+        let mut fed = Controller::new(&config).unwrap();
+        assert!(!fed.has_feedback());
+        let bits = |c: &Controller| {
+            let s = c.set_points();
+            let values = [s.theta_ref, s.theta_ref_rate, s.stiffness, s.damping].concat();
+            values.into_iter().chain(Leg::ALL.map(|leg| c.phase(leg))).map(f64::to_bits).collect::<Vec<_>>()
+        };
+        let mut seed = 0x5eed_u64;
+        for k in 0..20_000 {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            let load = |shift: u32| ((seed >> shift) % 3000) as f64 - 100.0;
+            let loads = if k % 997 == 0 { [f64::NAN, f64::INFINITY] } else { [load(3), load(23)] };
+            open.step(1e-3);
+            fed.step_with_loads(1e-3, loads).unwrap();
+            assert_eq!(bits(&fed), bits(&open), "step {k}");
+        }
+        assert_eq!((fed.frequency_now(), fed.heel_strikes()), (config.cpg.frequency_hz, 0));
+    }
+
+    /// With a reset gain, a walker's loads (left heel strike 0.3 rad of phase late, each cycle)
+    /// are struck on: the set-points stay finite and the gains non-negative, and the left leg's
+    /// phase at each strike tends to the target.
+    #[test]
+    fn phase_resetting_aligns_the_strikes_of_a_steady_gait() {
+        let feedback = LoadFeedback { reset_gain: 0.5, ..LoadFeedback::default() };
+        let mut controller = Controller::new(&ControllerConfig { feedback, ..ControllerConfig::default() }).unwrap();
+        let h = 1e-3;
+        // The walker's heel strikes lag the CPG's phase 0 by 0.3 rad at 1 Hz.
+        let lag = 0.3 / TAU;
+        let mut errors = Vec::new();
+        let mut left_before = 0.0;
+        for k in 0..10_000 {
+            let t = k as f64 * h;
+            let stance = |cycle: f64| if (cycle - lag).rem_euclid(1.0) < 0.6 { 700.0 } else { 0.0 };
+            let loads = [stance(t), stance(t + 0.5)];
+            let phase_before = controller.phase(Leg::Left);
+            controller.step_with_loads(h, loads).unwrap();
+            if loads[0] > left_before {
+                // The left heel strike: the phase it came at, off the target 0.
+                errors.push(pchip::wrap_phase(phase_before + PI, TAU) - PI);
+            }
+            left_before = loads[0];
+            assert!(controller.references().iter().all(|r| r.stiffness >= 0.0 && r.damping >= 0.0 && r.theta_ref.is_finite()));
+        }
+        // The first strike (after 0.3 rad) is the walker's own; κ = 0.5 halves the lag at
+        // every strike, less what the coupling gives back to the other leg.
+        assert!(controller.heel_strikes() >= 18 && errors.len() >= 9, "{} strikes, {errors:?}", controller.heel_strikes());
+        // Each cycle's lag about 0.53 of the last: (1 − κ) and what the other leg's strike adds.
+        assert!((errors[0] - 0.3).abs() < 0.01, "{errors:?}");
+        assert!(errors.windows(2).all(|pair| pair[1] > 0.0 && pair[1] < 0.6 * pair[0]), "{errors:?}");
+        assert!(errors[errors.len() - 1] < 0.002, "{errors:?}");
+    }
+
+    #[test]
+    fn invalid_feedback_settings_are_reported_by_their_fmu_name() {
+        let error = |edit: &dyn Fn(&mut ControllerConfig)| {
+            let mut config = ControllerConfig::default();
+            edit(&mut config);
+            Controller::new(&config).unwrap_err().to_string()
+        };
+        for (edit, name) in [
+            (&(|c: &mut ControllerConfig| c.feedback.reset_gain = -0.1) as &dyn Fn(&mut ControllerConfig), "cpg.reset.gain"),
+            (&|c| c.feedback.reset_gain = 1.5, "cpg.reset.gain"),
+            (&|c| c.feedback.reset_gain = f64::NAN, "cpg.reset.gain"),
+            (&|c| c.feedback.adapt_gain = -1.0, "cpg.adapt.gain"),
+            (&|c| c.feedback.adapt_gain = f64::NAN, "cpg.adapt.gain"),
+            (&|c| c.feedback.reset_phase = 7.0, "cpg.reset.phase"),
+            (&|c| c.feedback.adapt_phase = -1.0, "cpg.adapt.phase"),
+            (&|c| c.feedback.load_threshold = 0.0, "cpg.load_threshold"),
+            (&|c| c.feedback.load_threshold = -5.0, "cpg.load_threshold"),
+            (&|c| c.feedback.frequency_min_hz = 0.0, "cpg.adapt.frequency_min"),
+            (&|c| c.feedback.frequency_max_hz = f64::INFINITY, "cpg.adapt.frequency_max"),
+            (&|c| c.feedback.frequency_min_hz = 1.5, "cpg.adapt.frequency_max"),
+        ] {
+            let message = error(edit);
+            assert!(message.contains(name), "{name}: {message}");
+        }
+        assert!(error(&|c| c.feedback.load_threshold = 0.0).contains("must be > 0"));
+        // A frequency outside the adaptation bounds is fine open loop, refused with feedback.
+        let fast = |c: &mut ControllerConfig| c.cpg.frequency_hz = 2.0;
+        let mut config = ControllerConfig::default();
+        fast(&mut config);
+        assert!(Controller::new(&config).is_ok());
+        let message = error(&|c| {
+            fast(c);
+            c.feedback.adapt_gain = 1.0;
+        });
+        assert!(message.contains("cpg.frequency") && message.contains("cpg.adapt.frequency_max"), "{message}");
+    }
+
     /// Any parameter set within the bounds, any standing values and CPG settings in a wide
     /// band: the controller's gains never go negative (the raw filter can: see the cpg tests).
     fn configs() -> impl Strategy<Value = ControllerConfig> {
@@ -552,6 +729,7 @@ mod tests {
                             damping,
                         },
                         integrator: Integrator::ExactFlow,
+                        feedback: LoadFeedback::default(),
                     }
                 },
             )
