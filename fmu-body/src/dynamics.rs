@@ -382,16 +382,20 @@ pub fn joint_torques(model: &BodyModel, q: &VectorQ, qd: &VectorQ) -> JointTorqu
 /// The ground's force on one contact point.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ContactForce {
-    /// Tangential (friction) force, +x forward (N).
+    /// World x component, +x forward (N): on flat ground the tangential (friction) force.
     pub tangential: f64,
-    /// Normal force, +y up, ≥ 0 (N).
+    /// World y component, +y up (N): on flat ground the normal force, ≥ 0.
     pub normal: f64,
+    /// Magnitude of the force along the surface normal, ≥ 0 (N): `normal` on flat ground; > 0
+    /// exactly when the point presses on the ground.
+    pub normal_force: f64,
 }
 
 /// Stage 3b: ground forces at heel and toe of each foot, in the order
-/// (heel_l, toe_l, heel_r, toe_r), against the friction `anchors` (m). With `slide` the
-/// anchors are first moved to respect the friction limit at this state (done once per
-/// integration step, at its start; idempotent).
+/// (heel_l, toe_l, heel_r, toe_r), against the friction `anchors` (m; surface coordinates,
+/// x on flat ground). With `slide` the anchors are first moved to respect the friction limit
+/// at this state (done once per integration step, at its start; idempotent). A ground with a
+/// slope, a step or a friction patch takes [`contact_forces_shaped`].
 #[inline(always)]
 pub fn contact_forces(
     model: &BodyModel,
@@ -399,6 +403,9 @@ pub fn contact_forces(
     anchors: &mut [f64; NC],
     slide: bool,
 ) -> [ContactForce; NC] {
+    if !model.ground.flat {
+        return contact_forces_shaped(model, kin, anchors, slide);
+    }
     let c = &model.params.contact;
     let ground = model.params.ground_height;
     // The four points as lanes: positions and velocities first, then the contact laws of
@@ -441,7 +448,45 @@ pub fn contact_forces(
         out[i] = ContactForce {
             tangential: if touching { tangential } else { 0.0 },
             normal,
+            normal_force: normal,
         };
+    }
+    out
+}
+
+/// [`contact_forces`] on a ground with a slope, a step or a friction patch
+/// ([`crate::contact::Ground`]): the same laws with the depth, its rate and the normal force
+/// along the surface normal at the nearest point of the surface, the bristle along the
+/// tangent in surface coordinates, and μ of the point's x. Not inlined: the flat ground's
+/// loop stays as it was.
+#[inline(never)]
+pub fn contact_forces_shaped(
+    model: &BodyModel,
+    kin: &Kinematics,
+    anchors: &mut [f64; NC],
+    slide: bool,
+) -> [ContactForce; NC] {
+    let c = &model.params.contact;
+    let (k, damping) = (c.stiffness, model.contact_damping);
+    let (kt, ct) = (c.tangential_stiffness, c.tangential_damping);
+    let mut out = [ContactForce::default(); NC];
+    for (i, force) in out.iter_mut().enumerate() {
+        let (leg, point) = (i / 2, i % 2);
+        let p = kin.contact_position(leg, point);
+        let v = kin.contact_velocity(leg, point);
+        let at = model.ground.locate([p.x, p.y]);
+        let (n, t) = (Vector2::from(at.normal), Vector2::from(at.tangent));
+        let touching = at.depth.is_nan() || at.depth > 0.0;
+        let pressed = normal_force(k, damping, at.depth, -v.dot(&n));
+        let limit = at.friction * pressed;
+        if slide {
+            let slid = slide_anchor(kt, at.coordinate, anchors[i], limit);
+            anchors[i] = if touching { slid } else { at.coordinate };
+        }
+        let friction = friction_force(kt, ct, at.coordinate, v.dot(&t), anchors[i], limit);
+        let friction = if touching { friction } else { 0.0 };
+        let world = n * pressed + t * friction;
+        *force = ContactForce { tangential: world.x, normal: world.y, normal_force: pressed };
     }
     out
 }

@@ -9,7 +9,8 @@
 //!   angles the trunk is upright, the legs hang straight and the feet point forward.
 //! * Forces: gravity, passive joint tissues (report Eq. 1-2, Table 1, applied as `−T`),
 //!   switchable joint stops, the back's saturated PD servo, Hunt-Crossley ground contact at the
-//!   heel and toe of each foot with elasto-plastic (stick-slip) friction, the exoskeleton's
+//!   heel and toe of each foot with elasto-plastic (stick-slip) friction (on flat ground or one
+//!   with a slope, a step and a friction patch, [`contact::Ground`]), the exoskeleton's
 //!   joint torques and an external push at the trunk's centre of mass. Every force is a
 //!   continuous function of the state: no impulses, no events.
 //! * Split as in MuJoCo: the constant [`BodyModel`] (parameters and derived constants) and the

@@ -1,7 +1,7 @@
 //! The constant model (MuJoCo's `mjModel`): the parameters plus every quantity the dynamics
 //! needs that does not depend on the state, computed once by [`BodyModel::new`].
 
-use crate::contact::hunt_crossley_damping;
+use crate::contact::{hunt_crossley_damping, Ground};
 use serde::{Deserialize, Serialize};
 
 use crate::params::{BodyParams, ParamError};
@@ -91,6 +91,8 @@ pub struct BodyModel {
     pub passive: PassiveConstants,
     /// Hunt-Crossley damping c derived from the restitution (s/m).
     pub contact_damping: f64,
+    /// The ground's geometry; `ground.flat` chooses the flat ground's contact code.
+    pub ground: Ground,
 }
 
 /// The part of a serialized [`BodyModel`] that is read: its parameters.
@@ -164,6 +166,7 @@ impl BodyModel {
                 params.contact.restitution,
                 params.contact.reference_velocity,
             ),
+            ground: Ground::new(&params),
             params,
         })
     }

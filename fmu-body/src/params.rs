@@ -8,6 +8,8 @@
 //! mass, a restitution outside (0, 1], ...) and names the offending parameter the way the FMU
 //! does, so that the FMI layer can pass the name straight through.
 
+use std::borrow::Cow;
+
 use serde::{Deserialize, Serialize};
 
 /// A parameter that cannot be used, named by its FMU variable name (e.g. `thigh.mass`).
@@ -18,8 +20,8 @@ pub struct ParamError {
     pub name: String,
     /// The rejected value.
     pub value: f64,
-    /// Why it was rejected.
-    pub reason: &'static str,
+    /// Why it was rejected (owned where it names a limit that depends on other parameters).
+    pub reason: Cow<'static, str>,
 }
 
 /// Head-arms-trunk segment, pivoting about the hip centre through the back joint.
@@ -278,6 +280,62 @@ impl Default for ContactParams {
     }
 }
 
+/// Ground geometry beyond the flat ground at [`BodyParams::ground_height`] `H` (issue #21):
+/// the surface height is
+///
+/// `h(x) = H + tan(slope)·max(0, x − slope_x) + step_height·[x > step_x]`,
+///
+/// a slope (uphill positive) from `slope_x` on and a step (up, or down when negative) at
+/// `step_x`, whose riser is a vertical face: the ground is the solid below `h`, and a contact
+/// point inside it is pushed out along the shortest way (see [`crate::contact::Ground`]).
+/// Points with x in `[patch_x0, patch_x1)` use `patch_friction` instead of
+/// [`ContactParams::friction`]. The defaults (slope 0, step 0, empty patch) are the flat ground,
+/// which keeps the flat ground's code and its trajectories bit for bit.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct GroundParams {
+    /// Slope angle (rad, uphill positive), |slope| ≤ [`MAX_SLOPE`].
+    pub slope: f64,
+    /// Where the slope starts (m).
+    pub slope_x: f64,
+    /// Where the step is (m).
+    pub step_x: f64,
+    /// Height of the surface beyond `step_x` over the surface before it (m, negative: a step
+    /// down), at most the thigh length either way (see [`BodyParams::max_step_height`]).
+    pub step_height: f64,
+    /// Start of the patch of other friction (m).
+    pub patch_x0: f64,
+    /// End of the patch (m, excluded), ≥ `patch_x0`; equal: no patch.
+    pub patch_x1: f64,
+    /// Coulomb coefficient μ on the patch.
+    pub patch_friction: f64,
+}
+
+/// The steepest allowed ground slope (rad, either way): 0.35 rad is 20°, steeper than any
+/// ramp a walking aid is used on (building codes allow about 5°).
+pub const MAX_SLOPE: f64 = 0.35;
+
+impl Default for GroundParams {
+    fn default() -> Self {
+        GroundParams {
+            slope: 0.0,
+            slope_x: 0.0,
+            step_x: 0.0,
+            step_height: 0.0,
+            patch_x0: 0.0,
+            patch_x1: 0.0,
+            patch_friction: ContactParams::default().friction,
+        }
+    }
+}
+
+impl GroundParams {
+    /// Whether this is the flat ground of [`BodyParams::ground_height`] alone: no slope, no
+    /// step, no patch (the contact then runs the flat ground's code).
+    pub fn is_flat(&self) -> bool {
+        self.slope == 0.0 && self.step_height == 0.0 && self.patch_x1 <= self.patch_x0
+    }
+}
+
 /// Fixed-step integration method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Method {
@@ -344,8 +402,12 @@ pub struct BodyParams {
     pub solver: SolverParams,
     /// Pelvis held at its initial position (the x and y sliders are locked).
     pub trunk_fixed: bool,
-    /// Height of the flat ground (m).
+    /// Height of the flat ground (m); with [`BodyParams::ground`], of the ground left of its
+    /// slope and step.
     pub ground_height: f64,
+    /// Slope, step and friction patch of the ground; the default is flat.
+    #[serde(default)]
+    pub ground: GroundParams,
     /// Gravitational acceleration, pointing down −y (m/s²).
     pub gravity: f64,
 }
@@ -361,19 +423,20 @@ impl Default for BodyParams {
             solver: SolverParams::default(),
             trunk_fixed: true,
             ground_height: 0.0,
+            ground: GroundParams::default(),
             gravity: 9.81,
         }
     }
 }
 
-fn check(name: &str, value: f64, ok: bool, reason: &'static str) -> Result<(), ParamError> {
+fn check(name: &str, value: f64, ok: bool, reason: impl Into<Cow<'static, str>>) -> Result<(), ParamError> {
     if ok && value.is_finite() {
         Ok(())
     } else {
         Err(ParamError {
             name: name.to_string(),
             value,
-            reason,
+            reason: reason.into(),
         })
     }
 }
@@ -391,6 +454,13 @@ fn finite(name: &str, value: f64) -> Result<(), ParamError> {
 }
 
 impl BodyParams {
+    /// The highest step up or down the ground may have (m): the thigh length, which is how
+    /// far the foot rises when the hip flexes to 90° with the shank vertical (0.441 m for the
+    /// default body, more than a stair's 0.15-0.20 m).
+    pub fn max_step_height(&self) -> f64 {
+        self.segments.thigh.length
+    }
+
     /// Checks every value; the error names the FMU variable.
     pub fn validate(&self) -> Result<(), ParamError> {
         let s = &self.segments;
@@ -460,6 +530,25 @@ impl BodyParams {
             "must be in [1e-7, 1] s",
         )?;
         finite("ground.height", self.ground_height)?;
+        let g = &self.ground;
+        check(
+            "ground.slope",
+            g.slope,
+            g.slope.abs() <= MAX_SLOPE,
+            "must be within ±0.35 rad (20°), the steepest ground the model allows",
+        )?;
+        finite("ground.slope_x", g.slope_x)?;
+        finite("ground.step_x", g.step_x)?;
+        let step = self.max_step_height();
+        check(
+            "ground.step_height",
+            g.step_height,
+            g.step_height.abs() <= step,
+            format!("is beyond ±{step} m (thigh.length), the most a leg of this body can clear"),
+        )?;
+        finite("ground.patch_x0", g.patch_x0)?;
+        check("ground.patch_x1", g.patch_x1, g.patch_x1 >= g.patch_x0, "must be finite and >= ground.patch_x0")?;
+        non_negative("ground.patch_friction", g.patch_friction)?;
         finite("gravity", self.gravity)?;
         Ok(())
     }

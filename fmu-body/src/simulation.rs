@@ -29,7 +29,9 @@ pub struct BodyState {
     pub q: [f64; NQ],
     /// Generalised velocities (m/s, rad/s).
     pub qd: [f64; NQ],
-    /// Friction anchor x positions of heel_l, toe_l, heel_r, toe_r on the ground (m).
+    /// Friction anchor positions of heel_l, toe_l, heel_r, toe_r on the ground (m): x on flat
+    /// ground, else the surface coordinate (distance along the ground's profile, see
+    /// [`crate::contact::Ground`]).
     pub anchors: [f64; NC],
 }
 
@@ -72,6 +74,9 @@ pub struct Outputs {
     pub com_velocity: [f64; 2],
     /// Total mass the dynamics carry (kg), the sum of the segment masses.
     pub total_mass: f64,
+    /// Contact flags of heel_l, toe_l, heel_r, toe_r at the present state: 1 while the point's
+    /// normal force is > 0, else 0 (Reals, so that a master exchanging Reals can wire them).
+    pub contact: [f64; NC],
 }
 
 /// The derived outputs in two groups that need different parts of the dynamics pipeline
@@ -79,8 +84,8 @@ pub struct Outputs {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum OutputGroup {
     /// Kinematics, joint and contact forces: centre of mass (position and velocity), heel and
-    /// toe positions, ground reaction forces (step mean and instantaneous), passive joint
-    /// torques, total mass.
+    /// toe positions, ground reaction forces (step mean and instantaneous), contact flags,
+    /// passive joint torques, total mass.
     Motion,
     /// Kinematics and mass matrix: kinetic and potential energy.
     Energy,
@@ -240,7 +245,8 @@ impl Body {
         let kin = kinematics(&model, &VectorQ::from(q), &VectorQ::from(qd));
         let mut anchors = [0.0; NC];
         for (i, a) in anchors.iter_mut().enumerate() {
-            *a = kin.contact_position(i / 2, i % 2).x;
+            let p = kin.contact_position(i / 2, i % 2);
+            *a = if model.ground.flat { p.x } else { model.ground.locate([p.x, p.y]).coordinate };
         }
         Body {
             model,
@@ -262,10 +268,15 @@ impl Body {
         &self.model
     }
 
-    /// Moves the ground to `height` (m), e.g. between steps (`ground.height` is tunable).
+    /// Moves the ground to `height` (m), e.g. between steps (`ground.height` is tunable); a
+    /// slope and a step move with it (the anchors' surface coordinates stay valid: a vertical
+    /// shift changes no distance along the profile).
     pub fn set_ground_height(&mut self, height: f64) {
         if height.to_bits() != self.model.params.ground_height.to_bits() {
             self.model.params.ground_height = height;
+            if !self.model.ground.flat {
+                self.model.ground = crate::contact::Ground::new(&self.model.params);
+            }
             self.stage_one = StageOneCache::default();
         }
     }
@@ -506,9 +517,15 @@ impl Body {
         let c = &p.contact;
         for i in 0..NC {
             let pos = kin.contact_position(i / 2, i % 2);
-            let depth = p.ground_height - pos.y;
+            // The depth and surface coordinate the contact forces use.
+            let (depth, coordinate) = if m.ground.flat {
+                (p.ground_height - pos.y, pos.x)
+            } else {
+                let at = m.ground.locate([pos.x, pos.y]);
+                (at.depth, at.coordinate)
+            };
             if depth > 0.0 {
-                let stretch = pos.x - self.state.anchors[i];
+                let stretch = coordinate - self.state.anchors[i];
                 energy += 0.25 * c.stiffness * depth.powi(4)
                     + 0.5 * c.tangential_stiffness * stretch * stretch;
             }
@@ -565,6 +582,7 @@ impl Body {
                 }
                 let [lx, ly, rx, ry] = foot_forces(contacts);
                 out.grf_instant = [[lx, ly], [rx, ry]];
+                out.contact = contacts.map(|c| if c.normal_force > 0.0 { 1.0 } else { 0.0 });
                 out.grf = self.grf_step_mean.unwrap_or(out.grf_instant);
                 let v = kin.momentum(&self.model) / self.model.total_mass;
                 out.com_velocity = [v.x, v.y];
