@@ -410,6 +410,23 @@ mod tests {
         }
     }
 
+    /// One batch through `evaluate_batch` gives every evaluation in position order, for one
+    /// thread (inline) and for more threads than positions; a raised stop flag gives `None`.
+    #[test]
+    fn evaluate_batch_returns_the_evaluations_in_order() {
+        let objective = Timed {
+            started: Mutex::new(Vec::new()),
+        };
+        let positions: Vec<Vec<f64>> = (0..COST_MS.len()).map(|i| vec![i as f64]).collect();
+        let expected: Vec<f64> = (0..COST_MS.len()).map(|i| i as f64 * 2.0).collect();
+        for threads in [1, 3, 16] {
+            let evaluations = evaluate_batch(&objective, &positions, threads, None).unwrap().expect("not stopped");
+            assert_eq!(evaluations.iter().map(|e| e.fitness).collect::<Vec<_>>(), expected, "{threads} threads");
+        }
+        let stop = AtomicBool::new(true);
+        assert!(evaluate_batch(&objective, &positions, 2, Some(&stop)).unwrap().is_none());
+    }
+
     #[test]
     fn second_batch_starts_with_the_particles_that_took_longest() {
         let objective = Timed {

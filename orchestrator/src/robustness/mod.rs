@@ -225,7 +225,7 @@ pub fn scan(settings: &ScanSettings, battery: &Battery) -> Result<RobustnessRepo
         .ok_or_else(|| Error::Usage("a robustness scan needs a walking system (a [walking] table)".into()))?;
     let targets = DisturbanceTargets::new(&settings.system, roles.body, roles.controller);
     for d in &disturbed {
-        targets.body_start_values(d).map_err(|e| Error::Usage(e.to_string()))?;
+        targets.check(d, settings.system.stop_time).map_err(|e| Error::Usage(e.to_string()))?;
     }
     let runs: Vec<Option<Disturbance>> = std::iter::once(None).chain(disturbed.iter().copied().map(Some)).collect();
     let positions: Vec<Vec<f64>> = (0..runs.len()).map(|i| vec![i as f64]).collect();

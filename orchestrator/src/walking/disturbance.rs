@@ -276,7 +276,8 @@ pub struct DisturbanceTargets {
     pelvis_x: Option<u32>,
     /// The body's parameters by name (Real ones only).
     parameters: Vec<(String, u32)>,
-    /// The body's trunk mass (kg): the system's value, else the FMU's start value.
+    /// The body's trunk mass (kg): the system's value, else the FMU's start value, else the
+    /// core's default.
     trunk_mass: Option<f64>,
 }
 
@@ -301,7 +302,9 @@ impl DisturbanceTargets {
                 Value::Real(m) if s.value_reference == v.value_reference => Some(m),
                 _ => None,
             });
+            // The in-process cores declare no start values: theirs is the core's default.
             set.or_else(|| v.start.as_deref().and_then(|s| s.trim().parse().ok()))
+                .or(Some(fmu_body::BodyParams::default().segments.trunk.mass))
         });
         DisturbanceTargets {
             body,
@@ -313,6 +316,23 @@ impl DisturbanceTargets {
             parameters,
             trunk_mass,
         }
+    }
+
+    /// [`DisturbanceTargets::body_start_values`], also refusing a push that runs of
+    /// `stop_time` seconds would end before (it waits [`PUSH_AFTER`] s).
+    pub fn check(&self, disturbance: &Disturbance, stop_time: f64) -> Result<(), DisturbanceError> {
+        self.body_start_values(disturbance)?;
+        let needed = PUSH_AFTER + PUSH_DURATION + FORWARD_AFTER;
+        if disturbance.kind.is_push() && stop_time < needed {
+            return Err(DisturbanceError {
+                kind: disturbance.kind,
+                magnitude: disturbance.magnitude,
+                message: format!(
+                    "a push waits {PUSH_AFTER} s for the steady gait: runs of {stop_time} s end before it and the walk after it (at least {needed} s)"
+                ),
+            });
+        }
+        Ok(())
     }
 
     /// The body's start values for `disturbance`, or why this body cannot take it.

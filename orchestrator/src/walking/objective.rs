@@ -140,7 +140,7 @@ impl WalkingObjective {
             let roles = system.walking.ok_or_else(|| Error::Usage("a robust objective needs a walking system".into()))?;
             let targets = crate::walking::disturbance::DisturbanceTargets::new(&system, roles.body, roles.controller);
             for case in &robust.cases {
-                targets.body_start_values(case).map_err(|e| Error::Usage(format!("robust case: {e}")))?;
+                targets.check(case, system.stop_time).map_err(|e| Error::Usage(format!("robust case: {e}")))?;
             }
         }
         // Fail now, on the calling thread, rather than in every worker.
