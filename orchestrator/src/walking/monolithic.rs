@@ -71,6 +71,8 @@ enum BodyVar {
     GroundHeight,
     Gravity,
     SolverStep,
+    /// `trunk.mass` (kg): a payload adds to it.
+    TrunkMass,
     TrunkFixed,
     StopsEnabled,
 }
@@ -183,6 +185,7 @@ impl BodyCore {
         add("ground.height".into(), BodyVar::GroundHeight, Parameter, VarType::Real);
         add("gravity".into(), BodyVar::Gravity, Parameter, VarType::Real);
         add("solver.step".into(), BodyVar::SolverStep, Parameter, VarType::Real);
+        add("trunk.mass".into(), BodyVar::TrunkMass, Parameter, VarType::Real);
         // Reals before the Booleans: a Real's value reference is its table index.
         add("push.x".into(), BodyVar::Push(0), Input, VarType::Real);
         add("push.y".into(), BodyVar::Push(1), Input, VarType::Real);
@@ -271,6 +274,7 @@ impl Slave for BodyCore {
                 (BodyVar::GroundHeight, Value::Real(v)) => self.params.ground_height = v,
                 (BodyVar::Gravity, Value::Real(v)) => self.params.gravity = v,
                 (BodyVar::SolverStep, Value::Real(v)) => self.params.solver.step = v,
+                (BodyVar::TrunkMass, Value::Real(v)) => self.params.segments.trunk.mass = v,
                 (BodyVar::Torque(j), Value::Real(v)) => self.torque[j] = v,
                 (BodyVar::Push(axis), Value::Real(v)) if v.is_finite() => self.push[axis] = v,
                 (BodyVar::TrunkFixed, Value::Boolean(b)) => self.params.trunk_fixed = b,
@@ -357,6 +361,7 @@ impl Slave for BodyCore {
                 BodyVar::GroundHeight => body.model().params.ground_height,
                 BodyVar::Gravity => body.model().params.gravity,
                 BodyVar::SolverStep => body.model().params.solver.step,
+                BodyVar::TrunkMass => body.model().params.segments.trunk.mass,
                 BodyVar::TrunkFixed | BodyVar::StopsEnabled => f64::NAN,
             };
         }
