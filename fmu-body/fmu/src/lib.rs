@@ -12,7 +12,8 @@
 //!   energies (mass matrix). A master that reads only the joint states pays for neither, one
 //!   that reads the ground forces does not pay for the energies. None depends directly on the
 //!   inputs.
-//! * `ground.height` is tunable (it can change between steps); every other parameter is fixed.
+//! * `ground.height` is tunable (it can change between steps); every other parameter is fixed,
+//!   the ground's slope, step and friction patch (`ground.*`) among them.
 
 use std::sync::OnceLock;
 
@@ -134,6 +135,7 @@ fn copy_group(group: OutputGroup, from: &Outputs, to: &mut Outputs) {
             to.grf_instant = from.grf_instant;
             to.com_velocity = from.com_velocity;
             to.total_mass = from.total_mass;
+            to.contact = from.contact;
         }
         OutputGroup::Energy => {
             to.kinetic_energy = from.kinetic_energy;
@@ -712,6 +714,32 @@ fn build_table() -> Table {
             )),
         );
     }
+    // ---- contact flags and ground geometry, added later still (#21)
+    for (i, point) in ["heel_l", "toe_l", "heel_r", "toe_r"].into_iter().enumerate() {
+        // Real, not Boolean: the walking system's masters exchange Reals only.
+        output(
+            &mut t,
+            &format!("{point}.contact"),
+            "1",
+            "1 while the point touches the ground (its normal force > 0) at the communication point, else 0",
+            OutputGroup::Motion,
+            move |o| &mut o.contact[i],
+        );
+    }
+    // No FMI min/max: the core checks them (its limits depend on other parameters, e.g. the
+    // step on thigh.length) and initialisation fails naming the value and the limit.
+    let ground: [(&str, &str, &str, RealField); 7] = [
+        ("ground.slope", "rad", "slope angle of the ground beyond ground.slope_x, uphill positive, within ±0.35 rad: h(x) rises by (x - slope_x)·tan(slope)", |m| &mut m.params.ground.slope),
+        ("ground.slope_x", "m", "where the slope starts", |m| &mut m.params.ground.slope_x),
+        ("ground.step_x", "m", "where the step is: a vertical riser, the ground beyond it ground.step_height higher", |m| &mut m.params.ground.step_x),
+        ("ground.step_height", "m", "height of the step (negative: a step down), at most thigh.length either way", |m| &mut m.params.ground.step_height),
+        ("ground.patch_x0", "m", "start of the patch of other friction", |m| &mut m.params.ground.patch_x0),
+        ("ground.patch_x1", "m", "end of the patch (excluded), >= ground.patch_x0; equal: no patch", |m| &mut m.params.ground.patch_x1),
+        ("ground.patch_friction", "1", "Coulomb coefficient μ of contact points with x in [ground.patch_x0, ground.patch_x1)", |m| &mut m.params.ground.patch_friction),
+    ];
+    for (name, unit, description, field) in ground {
+        parameter(&mut t, name, unit, description, field);
+    }
     t
 }
 
@@ -723,7 +751,8 @@ impl FmuModel for BodyFmu {
     const MODEL_IDENTIFIER: &'static str = "body";
     /// 2: the body keeps the last step's mean ground force, the outputs the new fields.
     /// 3: the body keeps its push input (`fmu_body::Body::push`).
-    const STATE_LAYOUT: u32 = 3;
+    /// 4: the parameters carry the ground geometry, the outputs the contact flags.
+    const STATE_LAYOUT: u32 = 4;
     const MODEL_NAME: &'static str = "body";
     const DESCRIPTION: &'static str =
         "2D human (9 DOF: pelvis sliders, back, hip/knee/ankle x2) wearing a massless exoskeleton, with passive joints, stops and ground contact";

@@ -23,6 +23,8 @@ fn compare(fmu: &Fmu, o: &Outputs, tolerance: f64) {
         pairs.push((format!("heel_{side}.y"), o.heel[leg][1]));
         pairs.push((format!("toe_{side}.x"), o.toe[leg][0]));
         pairs.push((format!("toe_{side}.y"), o.toe[leg][1]));
+        pairs.push((format!("heel_{side}.contact"), o.contact[2 * leg]));
+        pairs.push((format!("toe_{side}.contact"), o.contact[2 * leg + 1]));
     }
     for (name, value) in [
         ("pelvis.x", o.pelvis[0]),
@@ -275,9 +277,10 @@ fn push_inputs_match_the_core() {
     let mut fmu = Fmu::started(&s);
     let mut core = Body::new(BodyModel::new(s.params).unwrap(), 0.0, s.q0, s.qd0);
     assert_eq!((fmu.get("push.x"), fmu.get("push.y")), (0.0, 0.0), "start 0");
-    // Last in the table: no earlier value reference moved.
+    // After every earlier variable: no earlier value reference moved.
     let names: Vec<&str> = <body::BodyFmu as fmi_export::FmuModel>::variables().iter().map(|v| v.name.as_str()).collect();
-    assert_eq!(names[names.len() - 2..], ["push.x", "push.y"]);
+    let after = names.iter().position(|&n| n == "mass.total").unwrap() + 1;
+    assert_eq!(names[after..after + 2], ["push.x", "push.y"]);
     assert_eq!((vr("push.x"), vr("push.y")), (vr("mass.total") + 1, vr("mass.total") + 2));
     for i in 0..300 {
         let push = [100.0 * (i as f64 * 0.01).sin(), 50.0];
@@ -353,5 +356,116 @@ fn a_non_finite_push_is_refused() {
             assert_eq!(fmu.set_real(&[vr(name)], &[bad]), fmi2Status::fmi2Error, "{name} = {bad}");
             assert_eq!(fmu.get(name), 20.0, "{name}: the value before the refused set");
         }
+    }
+}
+
+/// The ground geometry's parameters and the contact flags: last in the table (after the push,
+/// so that no earlier value reference moved), and the core's run through the FMU, bit for bit.
+#[test]
+fn ground_geometry_and_contact_flags_match_the_core() {
+    let names: Vec<&str> = <body::BodyFmu as fmi_export::FmuModel>::variables().iter().map(|v| v.name.as_str()).collect();
+    let added = [
+        "heel_l.contact",
+        "toe_l.contact",
+        "heel_r.contact",
+        "toe_r.contact",
+        "ground.slope",
+        "ground.slope_x",
+        "ground.step_x",
+        "ground.step_height",
+        "ground.patch_x0",
+        "ground.patch_x1",
+        "ground.patch_friction",
+    ];
+    assert_eq!(names[names.len() - added.len()..], added);
+    for (i, name) in added.iter().enumerate() {
+        assert_eq!(vr(name), vr("push.y") + 1 + i as u32, "{name}");
+    }
+    assert_eq!((vr("hip_l.torque"), vr("mass.total"), vr("push.y")), (0, 124, 126), "the earlier references");
+    // The slide (feet grazing the ground) on a downhill slope with a step down and a patch of
+    // ice under the feet, through the parameters.
+    let mut s = scenario::slide();
+    let g = &mut s.params.ground;
+    (g.slope, g.slope_x, g.step_x, g.step_height) = (-0.1, 0.0, 0.45, -0.05);
+    (g.patch_x0, g.patch_x1, g.patch_friction) = (0.2, 0.3, 0.1);
+    let g = s.params.ground;
+    let mut fmu = Fmu::instantiate();
+    fmu.enter_initialization();
+    set_scenario(&fmu, &s);
+    for (name, value) in [
+        ("ground.slope", g.slope),
+        ("ground.slope_x", g.slope_x),
+        ("ground.step_x", g.step_x),
+        ("ground.step_height", g.step_height),
+        ("ground.patch_x0", g.patch_x0),
+        ("ground.patch_x1", g.patch_x1),
+        ("ground.patch_friction", g.patch_friction),
+    ] {
+        fmu.set(name, value);
+        assert_eq!(fmu.get(name), value, "{name} reads back");
+    }
+    assert_eq!(fmu.exit_initialization(), fmi2Status::fmi2OK);
+    let mut core = Body::new(BodyModel::new(s.params).unwrap(), 0.0, s.q0, s.qd0);
+    let mut touched = [false; 4];
+    for i in 0..1500 {
+        assert_eq!(fmu.step(1e-3), fmi2Status::fmi2OK);
+        core.step(1e-3).unwrap();
+        if i % 50 == 49 {
+            let o = core.outputs();
+            compare(&fmu, &o, 0.0);
+            for (t, c) in touched.iter_mut().zip(o.contact) {
+                *t |= c == 1.0;
+            }
+        }
+    }
+    assert!(touched.iter().all(|&t| t), "every point touched the sloped ground: {touched:?}");
+    // Standing: all four flags 1; the swing in the air: all 0.
+    let mut standing = Fmu::started(&scenario::standing());
+    assert_eq!(standing.step(1e-3), fmi2Status::fmi2OK);
+    let swing = Fmu::started(&scenario::swing());
+    for (i, point) in ["heel_l", "toe_l", "heel_r", "toe_r"].iter().enumerate() {
+        let name = format!("{point}.contact");
+        assert_eq!(standing.get(&name), 1.0, "{name} standing");
+        assert_eq!(swing.get(&name), 0.0, "{name} in the swing");
+        assert_eq!(core.outputs().contact[i], fmu.get(&name));
+    }
+}
+
+/// Bad ground geometry set through `fmi2SetReal` is refused when initialisation builds the
+/// model, with the core's message (the value and the limit it broke), not a crash; a NaN is
+/// refused by the set itself, as for every Real parameter.
+#[test]
+fn invalid_ground_geometry_fails_initialisation_with_its_message() {
+    use fmi_export::{Accessor, FmuModel, ModelError};
+    let cases: [(&[(&str, f64)], &str); 5] = [
+        (&[("ground.slope", 0.4)], "ground.slope = 0.4: must be within ±0.35 rad"),
+        (&[("ground.slope", -0.36)], "ground.slope = -0.36: must be within ±0.35 rad"),
+        (&[("ground.step_height", 0.45)], "ground.step_height = 0.45: is beyond ±0.441 m (thigh.length), the most a leg of this body can clear"),
+        (&[("ground.patch_x0", 0.5), ("ground.patch_x1", 0.2)], "ground.patch_x1 = 0.2: must be finite and >= ground.patch_x0"),
+        (&[("ground.patch_friction", -0.5)], "ground.patch_friction = -0.5: must be finite and >= 0"),
+    ];
+    for (values, message) in cases {
+        let fmu = Fmu::instantiate();
+        fmu.enter_initialization();
+        for &(name, value) in values {
+            fmu.set(name, value);
+        }
+        assert_eq!(fmu.exit_initialization(), fmi2Status::fmi2Error, "{values:?}");
+        // The message the layer logs is the model's error: the same table, the same model.
+        let mut model = <body::BodyFmu as FmuModel>::new();
+        for &(name, value) in values {
+            let variable = body::BodyFmu::variables().iter().find(|v| v.name == name).unwrap();
+            let Accessor::Real(access) = &variable.accessor else { panic!("{name} is Real") };
+            *access.get_mut(&mut model) = value;
+        }
+        match model.initialize(0.0) {
+            Err(ModelError::InvalidParameter(text)) => assert!(text.starts_with(message), "{text}"),
+            other => panic!("{values:?}: {other:?}"),
+        }
+    }
+    for name in ["ground.slope", "ground.patch_friction", "ground.step_height"] {
+        let fmu = Fmu::instantiate();
+        fmu.enter_initialization();
+        assert_eq!(fmu.set_real(&[vr(name)], &[f64::NAN]), fmi2Status::fmi2Error, "{name} = NaN");
     }
 }
