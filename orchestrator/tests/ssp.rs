@@ -128,7 +128,8 @@ fn exported_package_has_the_ssp_layout() {
     // Every one of the controller's 72 gait values, plus the body's start posture and its
     // push held at zero.
     assert_eq!(ssd.matches("<ssv:Parameter ").count(), 72 + 10 + 2, "{ssd}");
-    assert_eq!(ssd.matches("<ssd:Connection ").count(), 18);
+    // 12 joint states, 6 torques and the 2 vertical foot loads of the closed-loop CPG.
+    assert_eq!(ssd.matches("<ssd:Connection ").count(), 20);
 }
 
 /// export-ssp then simulate --system walk.ssp: the trajectory of the TOML walking path, bit for bit.
@@ -155,7 +156,7 @@ fn round_trip_gives_the_walking_trajectory_bit_for_bit() {
     run_ok(&["simulate", "--system", text(&ssd), "-o", text(&from_ssd)]);
     assert!(std::fs::read(&from_ssd).expect("csv") == b);
     let checked = run_ok(&["check", "--system", text(&ssd)]);
-    assert!(checked.contains("2 FMUs, 18 connections") && checked.contains("OK"), "{checked}");
+    assert!(checked.contains("2 FMUs, 20 connections") && checked.contains("OK"), "{checked}");
 }
 
 /// A parameter binding may name a parameter file (`.ssv`) beside the SSD instead of holding
@@ -209,10 +210,12 @@ fn fmi3_package_walks_as_the_fmi2_one() {
     let mut description = String::new();
     fmu.by_name("modelDescription.xml").expect("md").read_to_string(&mut description).expect("read");
     assert!(description.contains(r#"fmiVersion="3.0""#));
-    // The same connectors as FMI 2.0's: Float64 is ssc:Real (78 outputs, 20 inputs).
+    // The same connectors as FMI 2.0's: Float64 is ssc:Real (82 outputs, the body's four
+    // contact flags among them, and 20 inputs), and the controller's closed-loop CPG's two
+    // foot-load inputs and two outputs.
     let reals = |ssd: String| ssd.matches("<ssc:Real/>").count();
-    assert_eq!(reals(ssd_of(&package)), 98);
-    assert_eq!(reals(ssd_of(&export(dir.path()))), 98);
+    assert_eq!(reals(ssd_of(&package)), 102 + 4);
+    assert_eq!(reals(ssd_of(&export(dir.path()))), 102 + 4);
     let (three, two) = (dir.path().join("three.csv"), dir.path().join("two.csv"));
     run_ok(&["simulate", "--system", text(&package), "-o", text(&three)]);
     run_ok(&["simulate", "--params", text(&gait()), "--stop-time", "1", "-o", text(&two)]);

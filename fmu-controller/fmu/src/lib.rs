@@ -7,9 +7,12 @@
 //!
 //! Joints `hip_l, knee_l, ankle_l, hip_r, knee_r, ankle_r`.
 //!
-//! * Inputs: `<joint>.angle` (rad), `<joint>.velocity` (rad/s).
+//! * Inputs: `<joint>.angle` (rad), `<joint>.velocity` (rad/s); `grf_l.y`, `grf_r.y` (N, the
+//!   vertical foot loads, the body's outputs of the same names), read only by the closed-loop
+//!   CPG.
 //! * Outputs: `<joint>.torque` (N·m, exoskeleton torque, direct feedthrough from the inputs),
-//!   `phase_l`, `phase_r` (rad, in `[0, 2π)`), and per joint the impedance set-point
+//!   `phase_l`, `phase_r` (rad, in `[0, 2π)`), `cpg.frequency_now` (Hz, the adapted frequency),
+//!   `cpg.heel_strikes` (heel strikes the feedback counted), and per joint the impedance set-point
 //!   `<joint>.theta_ref` (rad), `<joint>.theta_ref_rate` (rad/s), `<joint>.stiffness`
 //!   (N·m/rad), `<joint>.damping` (N·m·s/rad), so that the torque can be recomputed from the
 //!   outputs alone: `τ = −[k(θ − θ_ref) + b(θ̇ − θ̇_ref)]`.
@@ -18,14 +21,18 @@
 //!   (rad/s), `cpg.convergence` (1/s), `cpg.phase_l0`, `cpg.phase_r0` (rad); the standing
 //!   start values `<hip|knee|ankle>.theta_ref0`, `.stiffness0`, `.damping0`; `solver.method`
 //!   (0 = closed-form flow, exact for any step; 1 = RK4) and `solver.step` (s, RK4's
-//!   largest internal step).
+//!   largest internal step); the closed loop's `cpg.reset.gain`, `cpg.reset.phase`,
+//!   `cpg.adapt.gain`, `cpg.adapt.phase`, `cpg.adapt.frequency_min`, `cpg.adapt.frequency_max`
+//!   and `cpg.load_threshold` (`docs/closed-loop-cpg.md`; both gains 0, the default, is open loop).
+//!   The variables added for the closed loop come last, so that no earlier value reference moved.
 //!
 //! # Coupling
 //!
-//! The master sets the angles and velocities at `t`, reads the torques at `t` (computed from
-//! those inputs and the CPG state at `t`), then calls `fmi2DoStep(t, h)`, which advances the
-//! open-loop CPG to `t + h`. The inputs do not influence the CPG, so holding them over the
-//! step is exact.
+//! The master sets the angles and velocities (and foot loads) at `t`, reads the torques at `t`
+//! (computed from those inputs and the CPG state at `t`), then calls `fmi2DoStep(t, h)`, which
+//! advances the CPG to `t + h`. Open loop the inputs do not influence the CPG, so holding them
+//! over the step is exact; closed loop the foot loads at `t` are held over the step (they
+//! reach no output at `t`: no direct feedthrough).
 
 use std::sync::OnceLock;
 
@@ -33,7 +40,8 @@ use fmi_export::{field, Causality, DefaultExperiment, Field, FmuModel, ModelErro
 use fmu_controller::cpg::{Integrator, Leg};
 use fmu_controller::params::{self, ControllerParams, Joint, ParameterId, PARAMETER_COUNT};
 use fmu_controller::{
-    limits, Controller, ControllerConfig, CpgSettings, SetPoints, StandingPosture, JOINT_COUNT, JOINT_NAMES,
+    limits, Controller, ControllerConfig, CpgSettings, LoadFeedback, SetPoints, StandingPosture, JOINT_COUNT,
+    JOINT_NAMES,
 };
 use serde::{Deserialize, Serialize};
 
@@ -72,6 +80,14 @@ pub struct ControllerFmu {
     /// master sets new angles before it reads the torques, so outputs written by the step
     /// would be computed twice.
     references_current: bool,
+    /// The closed loop's settings (`cpg.reset.*`, `cpg.adapt.*`, `cpg.load_threshold`).
+    feedback: LoadFeedback,
+    /// `[grf_l.y, grf_r.y]` (N), vertical foot loads, input.
+    grf: [f64; 2],
+    /// `cpg.frequency_now` (Hz), output.
+    frequency_now: f64,
+    /// `cpg.heel_strikes`, output (a count, as a Real: the interface's outputs are Reals).
+    heel_strikes: f64,
     /// Built by `initialize`; `None` before.
     controller: Option<Controller>,
 }
@@ -90,6 +106,7 @@ impl ControllerFmu {
             cpg: self.cpg,
             standing: self.standing,
             integrator,
+            feedback: self.feedback,
         }
     }
 
@@ -121,6 +138,7 @@ impl ControllerFmu {
     fn write_outputs(&mut self, controller: &Controller) {
         controller.write_set_points(&mut self.set_points);
         self.phase = Leg::ALL.map(|leg| controller.phase(leg));
+        self.write_feedback_outputs(controller);
         self.references_current = true;
         self.write_torques();
     }
@@ -131,6 +149,12 @@ impl ControllerFmu {
     /// bit what [`Controller::torques`] gives: the same impedance law on the same set-points.
     fn write_torques(&mut self) {
         self.torque = self.set_points.torques(&self.angle, &self.velocity);
+    }
+
+    /// The closed loop's outputs: the present frequency and the heel-strike count.
+    fn write_feedback_outputs(&mut self, controller: &Controller) {
+        self.frequency_now = controller.frequency_now();
+        self.heel_strikes = controller.heel_strikes() as f64;
     }
 }
 
@@ -304,6 +328,56 @@ fn build_table() -> Vec<Variable<ControllerFmu>> {
             .description("gait phase of the right leg in [0, 2 pi)")
             .unit("rad"),
     ]);
+    // ---- the closed-loop CPG (#21, docs/closed-loop-cpg.md), last so that no earlier value
+    // reference moves
+    for (leg, side) in ["left", "right"].into_iter().enumerate() {
+        table.push(
+            Variable::real_field(
+                format!("grf_{}.y", &side[..1]),
+                Causality::Input,
+                Variability::Continuous,
+                field!(ControllerFmu, grf[leg]),
+            )
+            .description(format!(
+                "vertical load on the {side} foot (the body's output of the same name), held over the step; read only with a feedback gain set"
+            ))
+            .unit("N"),
+        );
+    }
+    table.extend([
+        real_parameter("cpg.reset.gain", |m| &mut m.feedback.reset_gain)
+            .description("phase resetting: at a heel strike the leg's phase moves by gain * wrap(cpg.reset.phase - phase); 0 = off, 1 = full reset")
+            .range(limits::RESET_GAIN.0, limits::RESET_GAIN.1),
+        real_parameter("cpg.reset.phase", |m| &mut m.feedback.reset_phase)
+            .description("the phase a leg's heel strike is meant to come at (0 = heel strike of the curves)")
+            .unit("rad")
+            .range(limits::PHASE.0, limits::PHASE.1),
+        real_parameter("cpg.adapt.gain", |m| &mut m.feedback.adapt_gain)
+            .description("adaptive frequency (Righetti et al. 2006): epsilon of dphi = omega - eps F sin(phi - cpg.adapt.phase), domega = -eps F sin(...), F the leg's load share minus 1/2; 0 = off")
+            .unit("1/s")
+            .range(limits::ADAPT_GAIN.0, limits::ADAPT_GAIN.1),
+        real_parameter("cpg.adapt.phase", |m| &mut m.feedback.adapt_phase)
+            .description("the phase of a leg at which its share of the load is meant to peak (mid-stance)")
+            .unit("rad")
+            .range(limits::PHASE.0, limits::PHASE.1),
+        real_parameter("cpg.adapt.frequency_min", |m| &mut m.feedback.frequency_min_hz)
+            .description("lower bound of the adapted frequency; with a feedback gain set cpg.frequency must lie within the bounds")
+            .unit("Hz")
+            .range(limits::ADAPT_FREQUENCY_HZ.0, limits::ADAPT_FREQUENCY_HZ.1),
+        real_parameter("cpg.adapt.frequency_max", |m| &mut m.feedback.frequency_max_hz)
+            .description("upper bound of the adapted frequency")
+            .unit("Hz")
+            .range(limits::ADAPT_FREQUENCY_HZ.0, limits::ADAPT_FREQUENCY_HZ.1),
+        real_parameter("cpg.load_threshold", |m| &mut m.feedback.load_threshold)
+            .description("a foot with at least this load is loaded, an upward crossing a heel strike (re-armed half a cycle later once unloaded); must be > 0")
+            .unit("N")
+            .range(limits::LOAD_THRESHOLD.0, limits::LOAD_THRESHOLD.1),
+        output("cpg.frequency_now", field!(ControllerFmu, frequency_now))
+            .description("the CPG's present intrinsic frequency: adapted with cpg.adapt.gain > 0, else cpg.frequency")
+            .unit("Hz"),
+        Variable::real_field("cpg.heel_strikes", Causality::Output, Variability::Discrete, field!(ControllerFmu, heel_strikes))
+            .description("heel strikes the closed loop has counted, both legs (0 with both feedback gains 0)"),
+    ]);
     table
 }
 
@@ -312,10 +386,13 @@ impl FmuModel for ControllerFmu {
     const MODEL_NAME: &'static str = "Exoskeleton impedance controller";
     const DESCRIPTION: &'static str =
         "Phase-dependent impedance control of hips, knees and ankles: coupled leg oscillators, periodic monotone pchip curves, tau = -[k (theta - theta_ref) + b (dtheta - dtheta_ref)]";
-    /// 3: both legs' curve lanes and their signals in one buffer (`CurveLanes { curves, n,
-    /// data, hint, common_window }`) and the set-points as one struct (`SetPoints`). Layout 2
-    /// had one lane buffer a leg and the signals apart, layout 1 one vector per lane array.
-    const STATE_LAYOUT: u32 = 3;
+    /// 4: the closed loop's settings, foot-load inputs and outputs, and the CPG's feedback state
+    /// (`Cpg::feedback`: adapted frequency, pull, arming, refractory time, strike count).
+    /// Layout 3 had both legs' curve lanes and their signals in one buffer (`CurveLanes {
+    /// curves, n, data, hint, common_window }`) and the set-points as one struct
+    /// (`SetPoints`); layout 2 one lane buffer a leg and the signals apart, layout 1 one
+    /// vector per lane array.
+    const STATE_LAYOUT: u32 = 4;
 
     fn variables() -> &'static [Variable<Self>] {
         static TABLE: OnceLock<Vec<Variable<ControllerFmu>>> = OnceLock::new();
@@ -347,6 +424,10 @@ impl FmuModel for ControllerFmu {
             phase: [0.0; 2],
             set_points: SetPoints::default(),
             references_current: false,
+            feedback: LoadFeedback::default(),
+            grf: [0.0; 2],
+            frequency_now: 0.0,
+            heel_strikes: 0.0,
             controller: None,
         }
     }
@@ -367,6 +448,8 @@ impl FmuModel for ControllerFmu {
             Some(controller) if !self.references_current => {
                 controller.write_set_points(&mut self.set_points);
                 self.phase = Leg::ALL.map(|leg| controller.phase(leg));
+                self.frequency_now = controller.frequency_now();
+                self.heel_strikes = controller.heel_strikes() as f64;
                 self.references_current = true;
                 self.write_torques();
             }
@@ -389,7 +472,10 @@ impl FmuModel for ControllerFmu {
                 "the controller was not initialised".into(),
             ));
         };
-        controller.step(step_size);
+        // The layer refuses non-finite inputs, so the loads' check cannot fail here.
+        controller
+            .step_with_loads(step_size, self.grf)
+            .map_err(|error| ModelError::StepFailed(error.to_string()))?;
         self.references_current = false;
         // Validated parameters keep the state finite (the flow is closed-form, RK4 is kept
         // inside its stability region); this only guards against a broken invariant.
@@ -425,6 +511,8 @@ mod tests {
         assert!(initialize_error(|m| m.standing.damping[2] = 41.0).contains("ankle.damping0"));
         assert!(initialize_error(|m| m.solver_method = 7).contains("solver.method"));
         assert!(initialize_error(|m| m.solver_step = 0.0).contains("solver.step"));
+        assert!(initialize_error(|m| m.feedback.load_threshold = 0.0).contains("cpg.load_threshold"));
+        assert!(initialize_error(|m| m.feedback.reset_gain = 2.0).contains("cpg.reset.gain"));
         let message = initialize_error(|m| *m.params.value_mut(5) = 2.0);
         assert!(message.contains("hip.theta_ref.value[2]"), "{message}");
     }

@@ -15,7 +15,8 @@ use fmi_export::types::fmi2Status::{fmi2Error, fmi2OK};
 use fmi_export::types::*;
 use fmu_controller::cpg::Leg;
 use fmu_controller::params::{self, ControllerParams, PARAMETER_COUNT};
-use fmu_controller::{Controller, ControllerConfig, JOINT_NAMES};
+use fmi_export::{Accessor, Causality, FmuModel};
+use fmu_controller::{Controller, ControllerConfig, LoadFeedback, JOINT_NAMES};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -320,18 +321,18 @@ fn fmu_state_round_trip_repeats_a_step_exactly() {
 }
 
 /// The controller's state layout changed (its lanes in one buffer in layout 2, both legs' in
-/// one in layout 3): a state serialized by a build of an older layout is refused, one of this
-/// build is read back.
+/// one in layout 3, the closed loop's state in layout 4): a state serialized by a build of an
+/// older layout is refused, one of this build is read back.
 #[test]
 fn serialized_states_carry_the_controller_state_layout() {
     let fmu = Fmu::new();
     assert_eq!(fmu.exit_initialization(), fmi2OK);
     fmu.step(0.0, 1e-3);
     let bytes = fmu.serialized_state();
-    assert!(bytes.contains("\"state_layout\":3"), "{}", &bytes[..bytes.len().min(200)]);
+    assert!(bytes.contains("\"state_layout\":4"), "{}", &bytes[..bytes.len().min(200)]);
     assert_eq!(fmu.read_back(&bytes), fmi2OK);
-    for older in ["\"state_layout\":1", "\"state_layout\":2"] {
-        assert_eq!(fmu.read_back(&bytes.replace("\"state_layout\":3", older)), fmi2Error, "{older}");
+    for older in ["\"state_layout\":1", "\"state_layout\":2", "\"state_layout\":3"] {
+        assert_eq!(fmu.read_back(&bytes.replace("\"state_layout\":4", older)), fmi2Error, "{older}");
     }
 }
 
@@ -398,4 +399,157 @@ fn model_description_lists_the_interface() {
         assert!(xml.contains(&format!("name=\"{name}\"")), "{name}");
     }
     assert!(xml.contains("modelIdentifier=\"controller\""));
+}
+
+/// The closed loop's variables, in the table after every earlier one (no earlier value
+/// reference moved: `phase_r` is still the last of those), with their causalities.
+const CLOSED_LOOP: [(&str, Causality); 11] = [
+    ("grf_l.y", Causality::Input),
+    ("grf_r.y", Causality::Input),
+    ("cpg.reset.gain", Causality::Parameter),
+    ("cpg.reset.phase", Causality::Parameter),
+    ("cpg.adapt.gain", Causality::Parameter),
+    ("cpg.adapt.phase", Causality::Parameter),
+    ("cpg.adapt.frequency_min", Causality::Parameter),
+    ("cpg.adapt.frequency_max", Causality::Parameter),
+    ("cpg.load_threshold", Causality::Parameter),
+    ("cpg.frequency_now", Causality::Output),
+    ("cpg.heel_strikes", Causality::Output),
+];
+
+#[test]
+fn closed_loop_variables_come_last_with_their_causality() {
+    let variables = ControllerFmu::variables();
+    let reals = variables.iter().filter(|v| matches!(v.accessor, Accessor::Real(_))).count() as u32;
+    assert_eq!(real_vr("phase_r"), reals - CLOSED_LOOP.len() as u32 - 1);
+    for (k, (name, causality)) in CLOSED_LOOP.into_iter().enumerate() {
+        assert_eq!(real_vr(name), real_vr("phase_r") + 1 + k as u32, "{name}");
+        let variable = variables.iter().find(|v| v.name == name).unwrap();
+        assert_eq!(variable.causality, causality, "{name}");
+        // No output depends on the loads at the same instant.
+        assert!(!variable.direct_feedthrough, "{name}");
+    }
+    let xml = fmi_export::model_description::<ControllerFmu>();
+    for (name, causality) in [("grf_l.y", "input"), ("cpg.reset.gain", "parameter"), ("cpg.frequency_now", "output")] {
+        let at = xml.find(&format!("name=\"{name}\"")).unwrap_or_else(|| panic!("{name} missing"));
+        let element = &xml[at..at + xml[at..].find('>').unwrap()];
+        assert!(element.contains(&format!("causality=\"{causality}\"")), "{element}");
+    }
+}
+
+fn feedback_vrs() -> Vec<u32> {
+    ["cpg.reset.gain", "cpg.adapt.gain"].map(real_vr).to_vec()
+}
+
+/// Loads of a walker at `f` Hz: each foot loaded with 700 N over 60 % of the cycle, the left
+/// landing at the start of each cycle.
+fn walker_loads(n: usize, h: f64, f: f64) -> [f64; 2] {
+    let stance = |cycle: f64| if cycle.rem_euclid(1.0) < 0.6 { 700.0 } else { 0.0 };
+    let cycle = f * n as f64 * h;
+    [stance(cycle), stance(cycle + 0.5)]
+}
+
+/// Gains at zero (the default): loads set through the C API change no output, bit for bit,
+/// against the core controller stepped open loop; the closed loop's outputs read the open
+/// loop's frequency and no strikes.
+#[test]
+fn zero_feedback_gains_leave_the_outputs_unchanged() {
+    let fmu = Fmu::initialised(controller::SOLVER_EXACT);
+    let mut core = Controller::new(&ControllerConfig::default()).unwrap();
+    let outputs = [
+        per_joint("torque"),
+        per_joint("theta_ref"),
+        per_joint("theta_ref_rate"),
+        per_joint("stiffness"),
+        per_joint("damping"),
+    ]
+    .concat();
+    let grf = [real_vr("grf_l.y"), real_vr("grf_r.y")];
+    let mut rng = ChaCha8Rng::seed_from_u64(21);
+    let h = 1e-3;
+    for n in 0..3000 {
+        let (angles, velocities) = inputs(n);
+        let loads = [rng.random_range(-50.0..1500.0), rng.random_range(-50.0..1500.0)];
+        assert_eq!(fmu.set(&per_joint("angle"), &angles), fmi2OK);
+        assert_eq!(fmu.set(&per_joint("velocity"), &velocities), fmi2OK);
+        assert_eq!(fmu.set(&grf, &loads), fmi2OK);
+        let set_points = core.set_points();
+        let expected = [core.torques(&angles, &velocities), set_points.theta_ref, set_points.theta_ref_rate, set_points.stiffness, set_points.damping]
+            .concat();
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&fmu.get(&outputs)), bits(&expected), "step {n}");
+        assert_eq!(fmu.get(&[real_vr("phase_l"), real_vr("phase_r")]), vec![core.phase(Leg::Left), core.phase(Leg::Right)]);
+        assert_eq!(fmu.get(&[real_vr("cpg.frequency_now"), real_vr("cpg.heel_strikes")]), vec![1.0, 0.0]);
+        fmu.step(n as f64 * h, h);
+        core.step(h);
+    }
+}
+
+/// With gains set, the FMU is the core's closed loop bit for bit (loads held over each step),
+/// counts the walker's strikes, adapts its frequency, and its state round trip repeats a step.
+#[test]
+fn closed_loop_fmu_matches_the_core_controller() {
+    let fmu = Fmu::new();
+    assert_eq!(fmu.set(&feedback_vrs(), &[0.6, 2.0]), fmi2OK);
+    assert_eq!(fmu.exit_initialization(), fmi2OK);
+    let config = ControllerConfig {
+        feedback: LoadFeedback { reset_gain: 0.6, adapt_gain: 2.0, ..LoadFeedback::default() },
+        ..ControllerConfig::default()
+    };
+    let mut core = Controller::new(&config).unwrap();
+    assert!(core.has_feedback());
+    let grf = [real_vr("grf_l.y"), real_vr("grf_r.y")];
+    let watched = [per_joint("theta_ref"), per_joint("stiffness"), vec![real_vr("phase_l"), real_vr("phase_r")]].concat();
+    let h = 1e-3;
+    for n in 0..4000 {
+        let loads = walker_loads(n, h, 0.9);
+        assert_eq!(fmu.set(&grf, &loads), fmi2OK);
+        let references = core.references();
+        let mut expected: Vec<f64> = references.iter().map(|r| r.theta_ref).collect();
+        expected.extend(references.iter().map(|r| r.stiffness));
+        expected.extend([core.phase(Leg::Left), core.phase(Leg::Right)]);
+        assert_eq!(fmu.get(&watched), expected, "step {n}");
+        assert_eq!(
+            fmu.get(&[real_vr("cpg.frequency_now"), real_vr("cpg.heel_strikes")]),
+            vec![core.frequency_now(), core.heel_strikes() as f64],
+            "step {n}"
+        );
+        fmu.step(n as f64 * h, h);
+        core.step_with_loads(h, loads).unwrap();
+    }
+    assert!(core.heel_strikes() >= 6 && core.frequency_now() < 1.0, "{} strikes, {} Hz", core.heel_strikes(), core.frequency_now());
+    let mut state: fmi2FMUstate = ptr::null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(fmu.c, &mut state) }, fmi2OK);
+    let step = |n: usize| {
+        assert_eq!(fmu.set(&grf, &walker_loads(n, h, 0.9)), fmi2OK);
+        fmu.step(n as f64 * h, 0.05);
+        fmu.get(&[watched.clone(), vec![real_vr("cpg.frequency_now")]].concat())
+    };
+    let first = step(4000);
+    assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, state) }, fmi2OK);
+    assert_eq!(step(4000), first);
+    assert_eq!(unsafe { fmi2FreeFMUstate(fmu.c, &mut state) }, fmi2OK);
+}
+
+/// Feedback settings out of their FMI range are refused by `fmi2SetReal`, inconsistent ones at
+/// initialisation.
+#[test]
+fn invalid_feedback_settings_are_refused() {
+    let fmu = Fmu::new();
+    for (name, value) in [("cpg.reset.gain", 1.5), ("cpg.reset.gain", -0.1), ("cpg.adapt.gain", -1.0), ("cpg.load_threshold", -1.0)] {
+        assert_eq!(fmu.set(&[real_vr(name)], &[value]), fmi2Error, "{name} = {value}");
+    }
+    assert_eq!(fmu.set(&[real_vr("cpg.adapt.gain")], &[f64::NAN]), fmi2Error);
+    drop(fmu);
+    for settings in [
+        vec![("cpg.load_threshold", 0.0)],
+        vec![("cpg.adapt.frequency_min", 1.2), ("cpg.adapt.frequency_max", 1.1)],
+        vec![("cpg.reset.gain", 1.0), ("cpg.frequency", 1.5)],
+    ] {
+        let fmu = Fmu::new();
+        for (name, value) in &settings {
+            assert_eq!(fmu.set(&[real_vr(name)], &[*value]), fmi2OK, "{name}");
+        }
+        assert_eq!(fmu.exit_initialization(), fmi2Error, "{settings:?}");
+    }
 }

@@ -92,8 +92,8 @@ impl DirectWalking {
         let mut stop = StopReason::Completed;
         for k in 0..=steps {
             let time = clock.time_at(k);
-            // Exchange: the body's states (and com.y for the stop rules) to the controller,
-            // its torques (direct feedthrough) back to the body.
+            // Exchange: the body's states and vertical foot loads (and com.y for the stop rules)
+            // to the controller, its torques (direct feedthrough) back to the body.
             body.state_outputs(&mut outputs);
             body.derived_outputs(OutputGroup::Motion, &mut outputs);
             let torques = controller.torques(&outputs.angle, &outputs.velocity);
@@ -121,7 +121,13 @@ impl DirectWalking {
                 stop = StopReason::SlaveFailed { message: failure.to_string() };
                 break;
             }
-            controller.step(h);
+            // The loads at `time`, held over the step as the master holds `grf_<side>.y`; open
+            // loop they play no part.
+            if let Err(e) = controller.step_with_loads(h, sample.grf_y) {
+                let failure = SlaveError { instance: "controller".into(), call: "do_step", status: e.to_string() };
+                stop = StopReason::SlaveFailed { message: failure.to_string() };
+                break;
+            }
         }
         let mut metrics = accumulator.metrics();
         // As the walking probe reports them (the body's mass.total and gravity).

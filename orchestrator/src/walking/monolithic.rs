@@ -437,6 +437,17 @@ enum ControllerVar {
     ThetaRef0(usize),
     Stiffness0(usize),
     Damping0(usize),
+    /// The closed loop's vertical foot loads (N, inputs), leg 0 left, 1 right.
+    Grf(usize),
+    ResetGain,
+    ResetPhase,
+    AdaptGain,
+    AdaptPhase,
+    FrequencyMin,
+    FrequencyMax,
+    LoadThreshold,
+    FrequencyNow,
+    HeelStrikes,
 }
 
 /// Value references of the in-process controller's first variables (its table order): the
@@ -454,6 +465,8 @@ pub struct ControllerCore {
     controller: Option<Controller>,
     angles: [f64; JOINT_COUNT],
     velocities: [f64; JOINT_COUNT],
+    /// `grf_l.y`, `grf_r.y` (N): held over the step, read by the closed-loop CPG only.
+    loads: [f64; 2],
     torques: [f64; JOINT_COUNT],
     torques_current: bool,
 }
@@ -499,6 +512,18 @@ impl ControllerCore {
             add(format!("{}.stiffness0", joint.name()), ControllerVar::Stiffness0(j), Parameter);
             add(format!("{}.damping0", joint.name()), ControllerVar::Damping0(j), Parameter);
         }
+        // The closed-loop CPG's variables, last as in the FMU (no earlier reference moves).
+        add("grf_l.y".into(), ControllerVar::Grf(0), Input);
+        add("grf_r.y".into(), ControllerVar::Grf(1), Input);
+        add("cpg.reset.gain".into(), ControllerVar::ResetGain, Parameter);
+        add("cpg.reset.phase".into(), ControllerVar::ResetPhase, Parameter);
+        add("cpg.adapt.gain".into(), ControllerVar::AdaptGain, Parameter);
+        add("cpg.adapt.phase".into(), ControllerVar::AdaptPhase, Parameter);
+        add("cpg.adapt.frequency_min".into(), ControllerVar::FrequencyMin, Parameter);
+        add("cpg.adapt.frequency_max".into(), ControllerVar::FrequencyMax, Parameter);
+        add("cpg.load_threshold".into(), ControllerVar::LoadThreshold, Parameter);
+        add("cpg.frequency_now".into(), ControllerVar::FrequencyNow, Output);
+        add("cpg.heel_strikes".into(), ControllerVar::HeelStrikes, Output);
         number_by_type(&mut variables);
         // Each torque depends directly on its own joint's angle and velocity (variables j, 6 + j).
         for v in variables.iter_mut() {
@@ -516,6 +541,7 @@ impl ControllerCore {
             controller: None,
             angles: [0.0; JOINT_COUNT],
             velocities: [0.0; JOINT_COUNT],
+            loads: [0.0; 2],
             torques: [0.0; JOINT_COUNT],
             torques_current: false,
         }
@@ -544,6 +570,7 @@ impl Slave for ControllerCore {
         self.controller = None;
         self.angles = [0.0; JOINT_COUNT];
         self.velocities = [0.0; JOINT_COUNT];
+        self.loads = [0.0; 2];
         self.torques_current = false;
         Ok(())
     }
@@ -567,6 +594,14 @@ impl Slave for ControllerCore {
                 ControllerVar::ThetaRef0(j) => c.standing.theta_ref[j] = v,
                 ControllerVar::Stiffness0(j) => c.standing.stiffness[j] = v,
                 ControllerVar::Damping0(j) => c.standing.damping[j] = v,
+                ControllerVar::ResetGain => c.feedback.reset_gain = v,
+                ControllerVar::ResetPhase => c.feedback.reset_phase = v,
+                ControllerVar::AdaptGain => c.feedback.adapt_gain = v,
+                ControllerVar::AdaptPhase => c.feedback.adapt_phase = v,
+                ControllerVar::FrequencyMin => c.feedback.frequency_min_hz = v,
+                ControllerVar::FrequencyMax => c.feedback.frequency_max_hz = v,
+                ControllerVar::LoadThreshold => c.feedback.load_threshold = v,
+                ControllerVar::Grf(leg) => self.loads[leg] = v,
                 ControllerVar::Angle(j) => self.angles[j] = v,
                 ControllerVar::Velocity(j) => self.velocities[j] = v,
                 other => return Err(self.error("set", format!("{other:?} is an output"))),
@@ -627,6 +662,16 @@ impl Slave for ControllerCore {
                 ControllerVar::ThetaRef0(j) => self.config.standing.theta_ref[j],
                 ControllerVar::Stiffness0(j) => self.config.standing.stiffness[j],
                 ControllerVar::Damping0(j) => self.config.standing.damping[j],
+                ControllerVar::Grf(leg) => self.loads[leg],
+                ControllerVar::ResetGain => self.config.feedback.reset_gain,
+                ControllerVar::ResetPhase => self.config.feedback.reset_phase,
+                ControllerVar::AdaptGain => self.config.feedback.adapt_gain,
+                ControllerVar::AdaptPhase => self.config.feedback.adapt_phase,
+                ControllerVar::FrequencyMin => self.config.feedback.frequency_min_hz,
+                ControllerVar::FrequencyMax => self.config.feedback.frequency_max_hz,
+                ControllerVar::LoadThreshold => self.config.feedback.load_threshold,
+                ControllerVar::FrequencyNow => controller.frequency_now(),
+                ControllerVar::HeelStrikes => controller.heel_strikes() as f64,
             };
         }
         Ok(())
@@ -634,13 +679,15 @@ impl Slave for ControllerCore {
 
     fn set_real(&mut self, value_references: &[u32], values: &[f64]) -> Result<(), SlaveError> {
         for (&vr, &value) in value_references.iter().zip(values) {
-            // The joint angles and velocities are the controller's only inputs.
+            // The controller's inputs: the joint angles and velocities, and the foot loads.
             let angle = (vr as usize).wrapping_sub(CONTROLLER_ANGLES);
             let velocity = (vr as usize).wrapping_sub(CONTROLLER_VELOCITIES);
             if let Some(slot) = self.angles.get_mut(angle) {
                 *slot = value;
             } else if let Some(slot) = self.velocities.get_mut(velocity) {
                 *slot = value;
+            } else if let Some(&ControllerVar::Grf(leg)) = self.table.get(vr as usize) {
+                self.loads[leg] = value;
             } else {
                 return Err(SlaveError {
                     instance: self.name.clone(),
@@ -657,9 +704,9 @@ impl Slave for ControllerCore {
         let Some(controller) = self.controller.as_mut() else {
             return Err(self.error("do_step", "not initialised"));
         };
-        controller.step(step);
+        let stepped = controller.step_with_loads(step, self.loads);
         self.torques_current = false;
-        Ok(())
+        stepped.map_err(|e| self.error("do_step", e))
     }
 
     fn terminate(&mut self) -> Result<(), SlaveError> {
@@ -814,7 +861,8 @@ mod tests {
         let transfers = crate::master::plan_exchange(&system).expect("plan");
         assert_eq!(transfers.len(), 2);
         let (body, controller) = (system.fmu_index("body").expect("body"), system.fmu_index("controller").expect("controller"));
-        assert_eq!((transfers[0].from, transfers[0].to, transfers[0].from_refs.len()), (body, controller, 12));
+        // The 12 joint states and the two vertical foot loads (`grf_<side>.y`, wired by name).
+        assert_eq!((transfers[0].from, transfers[0].to, transfers[0].from_refs.len()), (body, controller, 14));
         assert_eq!((transfers[1].from, transfers[1].to, transfers[1].from_refs.len()), (controller, body, 6));
     }
 }
