@@ -774,6 +774,31 @@ mod tests {
         }
     }
 
+    /// The foot loads reach the in-process controller by name: feedback gains set as
+    /// parameters at zero run the default walk bit for bit, a reset gain changes it and the
+    /// controller counts the heel strikes it saw.
+    #[test]
+    fn foot_loads_reach_the_closed_loop_controller() {
+        let mut description = SystemDescription::default_walking(std::path::Path::new("unused"));
+        description.stop_time = 2.0;
+        let system = resolve(&description, walking_interfaces()).expect("resolve against the cores");
+        let mut names = controller_parameter_names().to_vec();
+        names.extend(["cpg.reset.gain", "cpg.adapt.gain"].map(String::from));
+        let mut evaluator = WalkingEvaluator::new(&system, walking_slaves(), &names).expect("evaluator");
+        let mut open = WalkingEvaluator::new(&system, walking_slaves(), controller_parameter_names()).expect("evaluator");
+        let knots = default_controller_parameters();
+        let with_gains = |gains: [f64; 2]| [knots.clone(), gains.to_vec()].concat();
+        let open_loop = open.evaluate(&knots).expect("open loop");
+        assert_eq!(evaluator.evaluate(&with_gains([0.0, 0.0])).expect("zero gains"), open_loop);
+        let closed = evaluator.evaluate(&with_gains([1.0, 0.0])).expect("closed loop");
+        assert_ne!(closed.metrics, open_loop.metrics);
+        let controller = system.fmu_index("controller").expect("controller");
+        let strikes = system.fmus[controller].interface.variables.iter().find(|v| v.name == "cpg.heel_strikes").expect("output");
+        let mut count = [f64::NAN];
+        evaluator.master_mut().slaves_mut()[controller].get_real(&[strikes.value_reference], &mut count).expect("get");
+        assert!(count[0] >= 1.0, "{count:?}");
+    }
+
     /// Passes an empty exchange to the probe inside, so that it reads every value itself.
     struct WithoutExchange(crate::walking::WalkingProbe);
 
