@@ -64,6 +64,10 @@ enum BodyVar {
     Torque(usize),
     /// External force at the trunk's centre of mass, axis 0 x (forward), 1 y (up) (N).
     Push(usize),
+    /// Contact flag of heel_l, toe_l, heel_r, toe_r (1 touching, else 0).
+    Contact(usize),
+    /// Ground geometry parameter, [`GROUND_NAMES`] order.
+    Ground(usize),
     /// Initial coordinate `q0[i]` (parameter).
     Q0(usize),
     /// Initial velocity `qd0[i]` (parameter).
@@ -90,7 +94,8 @@ impl BodyVar {
             | BodyVar::ComVx
             | BodyVar::ComVy
             | BodyVar::Heel(..)
-            | BodyVar::Toe(..) => Some(OutputGroup::Motion),
+            | BodyVar::Toe(..)
+            | BodyVar::Contact(_) => Some(OutputGroup::Motion),
             BodyVar::KineticEnergy | BodyVar::PotentialEnergy => Some(OutputGroup::Energy),
             _ => None,
         }
@@ -105,6 +110,24 @@ struct OutputsFresh {
     state: bool,
     motion: bool,
     energy: bool,
+}
+
+/// The body's ground geometry parameters (`ground.<name>`), as the FMU names them.
+const GROUND_NAMES: [&str; 7] = ["slope", "slope_x", "step_x", "step_height", "patch_x0", "patch_x1", "patch_friction"];
+
+/// Ground geometry parameter `i` of [`GROUND_NAMES`].
+fn ground_field(params: &mut BodyParams, i: usize) -> Option<&mut f64> {
+    let g = &mut params.ground;
+    Some(match i {
+        0 => &mut g.slope,
+        1 => &mut g.slope_x,
+        2 => &mut g.step_x,
+        3 => &mut g.step_height,
+        4 => &mut g.patch_x0,
+        5 => &mut g.patch_x1,
+        6 => &mut g.patch_friction,
+        _ => return None,
+    })
 }
 
 /// First value reference of the in-process body's torque inputs (six, [`JOINTS`] order).
@@ -189,6 +212,12 @@ impl BodyCore {
         // Reals before the Booleans: a Real's value reference is its table index.
         add("push.x".into(), BodyVar::Push(0), Input, VarType::Real);
         add("push.y".into(), BodyVar::Push(1), Input, VarType::Real);
+        for (i, point) in ["heel_l", "toe_l", "heel_r", "toe_r"].iter().enumerate() {
+            add(format!("{point}.contact"), BodyVar::Contact(i), Output, VarType::Real);
+        }
+        for (i, name) in GROUND_NAMES.iter().enumerate() {
+            add(format!("ground.{name}"), BodyVar::Ground(i), Parameter, VarType::Real);
+        }
         add("trunk_fixed".into(), BodyVar::TrunkFixed, Parameter, VarType::Boolean);
         add("stops.enabled".into(), BodyVar::StopsEnabled, Parameter, VarType::Boolean);
         number_by_type(&mut variables);
@@ -277,6 +306,11 @@ impl Slave for BodyCore {
                 (BodyVar::TrunkMass, Value::Real(v)) => self.params.segments.trunk.mass = v,
                 (BodyVar::Torque(j), Value::Real(v)) => self.torque[j] = v,
                 (BodyVar::Push(axis), Value::Real(v)) if v.is_finite() => self.push[axis] = v,
+                // Checked by `BodyModel::new` at initialisation, as in the FMU.
+                (BodyVar::Ground(i), Value::Real(v)) => match ground_field(&mut self.params, i) {
+                    Some(field) => *field = v,
+                    None => return Err(self.error("set", format!("no ground parameter {i}"))),
+                },
                 (BodyVar::TrunkFixed, Value::Boolean(b)) => self.params.trunk_fixed = b,
                 (BodyVar::StopsEnabled, Value::Boolean(b)) => self.params.stops.enabled = b,
                 (var, value) => return Err(self.error("set", format!("{var:?} cannot be set to {value:?}"))),
@@ -356,6 +390,11 @@ impl Slave for BodyCore {
                 BodyVar::PotentialEnergy => o.potential_energy,
                 BodyVar::Torque(j) => body.torque[j],
                 BodyVar::Push(axis) => body.push[axis],
+                BodyVar::Contact(i) => o.contact[i],
+                BodyVar::Ground(i) => {
+                    let mut params = body.model().params;
+                    ground_field(&mut params, i).map_or(f64::NAN, |v| *v)
+                }
                 BodyVar::Q0(i) => self.q0[i],
                 BodyVar::Qd0(i) => self.qd0[i],
                 BodyVar::GroundHeight => body.model().params.ground_height,
