@@ -11,6 +11,7 @@ import pytest
 from fmpy import simulate_fmu
 from fmpy.fmi2 import FMU2Slave
 from fmpy import read_model_description, extract
+from fmpy.util import read_csv
 
 from conftest import JOINTS, release_binary, run_checked
 
@@ -149,3 +150,40 @@ def test_foot_at_rest_on_the_ground_stays_at_rest(tmp_path, body_fmu):
     assert np.max(np.abs(x_end - x_start)) < 1e-3, f"feet crept {x_end - x_start} m over 2 s"
     assert depth <= 0.02, f"feet sank {depth} m"
     assert np.mean(weight[-500:]) == pytest.approx(75.0 * 9.81, rel=0.05)
+
+
+def test_push_input_from_a_csv_moves_the_standing_body_forward(tmp_path, body_fmu):
+    """`push.x` as an input signal in FMPy, from a CSV: the standing body (trunk free, feet on
+    the ground, no torque) pushed forward by 100 N for 100 ms moves and accelerates forward
+    against the same run unpushed, as any tool that feeds the FMU an input can apply it."""
+    standing = {"trunk_fixed": False, "stops.enabled": True, "pelvis.y0": 0.9367725001961609,
+                "hip_l.angle0": 0.06, "ankle_l.angle0": -0.06, "hip_r.angle0": -0.06,
+                "ankle_r.angle0": 0.06, "ground.height": 0.0}
+    # A step up at 0.1 s and down at 0.2 s (a repeated time: the value after it holds from it),
+    # the torques held at zero.
+    columns = ["time", "push.x", "push.y"] + [f"{j}.torque" for j in JOINTS]
+    rows = [(0.0, 0), (0.1, 0), (0.1, 100), (0.2, 100), (0.2, 0), (0.4, 0)]
+    csv = tmp_path / "push.csv"
+    csv.write_text("\n".join([",".join(f'"{c}"' for c in columns)]
+                             + [",".join([repr(t), str(f)] + ["0"] * (len(columns) - 2)) for t, f in rows]) + "\n")
+    signals = read_csv(str(csv))
+    outputs = ["pelvis.x", "com.x", "com.vx", "push.x"]
+    pushed = simulate_fmu(body_fmu, start_values=standing, stop_time=0.4, output_interval=1e-3,
+                          input=signals, output=outputs)
+    still = simulate(body_fmu, standing, 0.4, outputs)
+    t = pushed["time"]
+    during, after = (t > 0.1005) & (t < 0.1995), t >= 0.2
+    # (FMPy interpolates between the samples: 100 to rounding.)
+    np.testing.assert_allclose(pushed["push.x"][during], 100.0, rtol=1e-12, err_msg="the FMU took the push")
+    assert np.all(pushed["push.x"][t < 0.0995] == 0.0) and np.all(pushed["push.x"][t > 0.2005] == 0.0)
+    # Identical before the push; then ahead and faster.
+    before = t <= 0.1
+    np.testing.assert_array_equal(pushed["pelvis.x"][before], still["pelvis.x"][before])
+    ahead = pushed["pelvis.x"] - still["pelvis.x"]
+    faster = pushed["com.vx"] - still["com.vx"]
+    assert ahead[after].min() > 1e-3, f"the pelvis was pushed only {ahead[after].min()} m forward"
+    assert np.all(np.diff(ahead[during]) > 0.0), "the pelvis gains on the unpushed run while pushed"
+    # About the push's impulse over the body's mass, 0.133 m/s (the ground's friction on the
+    # feet changes too: measured 0.135 m/s).
+    gain = faster[np.argmax(t >= 0.2)]
+    assert abs(gain - 100.0 * 0.1 / 75.0) < 0.03, f"com.vx gained {gain} m/s"
