@@ -121,7 +121,7 @@ pub fn best_gait(
 ) -> Result<BestSummary, Error> {
     std::fs::create_dir_all(dir).map_err(|e| Error::io(format!("creating {}", dir.display()), e))?;
     let params_path = dir.join("params.json");
-    let text = serde_json::to_string_pretty(&crate::walking::objective::WalkingObjective::named_parameters(position))
+    let text = serde_json::to_string_pretty(&objective.named_parameters(position))
         .map_err(|e| Error::Optimize(e.to_string()))?;
     std::fs::write(&params_path, text).map_err(|e| Error::io(format!("writing {}", params_path.display()), e))?;
     let mut evaluator = objective.evaluator()?;

@@ -323,7 +323,7 @@ fn timed_run(
         .run_dir(run_dir, info)
         .threads(threads)
         .stop_flag(&STOP)
-        .parameters(crate::walking::objective::WalkingObjective::named_parameters)
+        .parameters(|position| objective.named_parameters(position))
         .run()
         .map_err(pso_error)?;
     let wall = outcome.timing.wall.as_secs_f64();
@@ -374,6 +374,7 @@ pub fn run(args: BenchArgs) -> Result<(), Error> {
         frequency_bounds,
         grf_limit,
         robust: None,
+        closed_loop: false,
     };
     // Refused options fail before any output directory exists.
     if !args.compare_optimizers {
@@ -635,7 +636,7 @@ fn compare_optimizers(
                 .run_dir(run_dir, info.clone())
                 .threads(args.threads)
                 .stop_flag(&STOP)
-                .parameters(crate::walking::objective::WalkingObjective::named_parameters)
+                .parameters(|position| objective.named_parameters(position))
                 .run()
                 .map_err(pso_error)?;
             if outcome.status == optim::RunStatus::Interrupted {

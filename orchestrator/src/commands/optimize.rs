@@ -94,7 +94,8 @@ fn initial_position(objective: &crate::walking::objective::WalkingObjective, pat
     let json: serde_json::Value = serde_json::from_str(&text).map_err(|e| bad(format!("not valid JSON: {e}")))?;
     let object = json.as_object().ok_or_else(|| bad("expected a JSON object {\"<parameter name>\": <number>, ...}".into()))?;
     let bounds = objective.bounds();
-    objective
+    let closed_loop = |name: &str| crate::walking::objective::CLOSED_LOOP_PARAMETERS.iter().position(|(n, _)| *n == name);
+    let mut position: Vec<f64> = objective
         .parameter_names()
         .iter()
         .zip(bounds)
@@ -102,14 +103,34 @@ fn initial_position(objective: &crate::walking::objective::WalkingObjective, pat
             let value = match object.get(name) {
                 Some(v) => v.as_f64().ok_or_else(|| bad(format!("{name}: expected a number, got {v}")))?,
                 None if name == crate::walking::objective::FREQUENCY_PARAMETER => 1.0,
+                // Placed below: zero gains, the phases of the gait's own run.
+                None if closed_loop(name).is_some() => f64::NAN,
                 None => return Err(bad(format!("{name} is missing: CMA-ES starts from every optimised parameter"))),
             };
-            if !(value.is_finite() && (lo..=hi).contains(&value)) {
+            if !(value.is_nan() || value.is_finite() && (lo..=hi).contains(&value)) {
                 return Err(bad(format!("{name} = {value} lies outside its bounds [{lo}, {hi}]")));
             }
             Ok(value)
         })
-        .collect()
+        .collect::<Result<_, Error>>()?;
+    let missing: Vec<usize> = (0..position.len()).filter(|&i| position[i].is_nan()).collect();
+    if !missing.is_empty() {
+        let names = objective.parameter_names();
+        for &i in &missing {
+            position[i] = 0.0;
+        }
+        // With both gains zero the phases do not act: the run is the open-loop gait's.
+        let (reset_phase, adapt_phase) = crate::walking::objective::feedback_phases(objective, &position)?;
+        for &i in &missing {
+            position[i] = match closed_loop(&names[i]) {
+                Some(1) => reset_phase,
+                Some(3) => adapt_phase,
+                _ => 0.0,
+            };
+        }
+        println!("closed loop from {}: zero gains, heel strike at phase {reset_phase:.3} rad, load share peak at {adapt_phase:.3} rad (the gait's own run)", path.display());
+    }
+    Ok(position)
 }
 
 /// The optimiser `optimize` uses for `fitness` unless `--optimizer` says otherwise: the better on
@@ -182,6 +203,11 @@ pub struct OptimizeArgs {
     /// `orchestrator robustness`.
     #[arg(long)]
     pub robust: Option<PathBuf>,
+    /// Also optimise the closed-loop CPG's load feedback: the phase-reset gain and phase and the
+    /// adaptive-frequency gain and phase (docs/closed-loop-cpg.md). With --init, those missing
+    /// from the gait file start with zero gains (the gait itself) at the phases its own run shows.
+    #[arg(long)]
+    pub closed_loop: bool,
     /// No progress bar (e.g. in logs).
     #[arg(long)]
     pub quiet: bool,
@@ -432,6 +458,12 @@ pub fn run(args: OptimizeArgs) -> Result<RunEnd, Error> {
             let config = dir.read_config().map_err(pso_error)?;
             args.optimizer.check_resume(&config.optimizer, path)?;
             args.request.refuse_on_resume(path)?;
+            if args.closed_loop {
+                return Err(Error::Usage(format!(
+                    "--closed-loop cannot change a resumed run: {} continues with the parameters it started with",
+                    path.display()
+                )));
+            }
             if args.robust.is_some() {
                 return Err(Error::Usage(format!(
                     "--robust cannot change a resumed run: {} continues with the disturbances it started with",
@@ -459,6 +491,7 @@ pub fn run(args: OptimizeArgs) -> Result<RunEnd, Error> {
                     Some(path) => Some(crate::robustness::battery::Battery::from_file(path)?.robust_settings(path)?),
                     None => None,
                 },
+                closed_loop: args.closed_loop,
             };
             // The objective first: bad settings leave no empty run directory behind.
             let objective = WalkingObjective::new(settings)?;
@@ -499,7 +532,7 @@ pub fn run(args: OptimizeArgs) -> Result<RunEnd, Error> {
     let outcome = runner
         .threads(args.threads)
         .stop_flag(&STOP)
-        .parameters(WalkingObjective::named_parameters)
+        .parameters(|position| objective.named_parameters(position))
         .on_progress(|p| {
             bar.set_position(p.evaluations);
             bar.set_message(format!(

@@ -94,6 +94,7 @@ pub fn run(args: RobustnessArgs) -> Result<(), Error> {
         frequency_bounds: None,
         grf_limit: None,
         robust: None,
+        closed_loop: false,
     };
     let mut system = objective.system()?;
     super::print_warnings(&system);
@@ -126,7 +127,7 @@ pub fn run(args: RobustnessArgs) -> Result<(), Error> {
         println!(
             "{}: {} ({}, {:.2} s, pelvis at {:.2} m)",
             case.label(),
-            if outcome.survived { "survived" } else { "fell" },
+            if outcome.survived { "survived" } else { "not survived" },
             outcome.outcome.stop,
             outcome.outcome.metrics.time,
             outcome.final_x

@@ -91,11 +91,11 @@ impl Battery {
         let range = |from: f64, step: f64, count: usize| (0..count).map(|i| from + step * i as f64).collect::<Vec<_>>();
         let scan = |kind: DisturbanceKind| -> Scan {
             let grid = match kind {
-                // 5-60 N·s: up to 0.8 m/s of the 75 kg body's momentum.
-                DisturbanceKind::PushForward | DisturbanceKind::PushBackward => range(5.0, 5.0, 12),
+                // 5-100 N·s: up to 1.3 m/s of the 75 kg body's momentum.
+                DisturbanceKind::PushForward | DisturbanceKind::PushBackward => range(5.0, 5.0, 20),
                 DisturbanceKind::StepUp | DisturbanceKind::StepDown => range(1.0, 1.0, 15),
                 DisturbanceKind::SlopeUp | DisturbanceKind::SlopeDown => range(1.0, 1.0, 15),
-                DisturbanceKind::Payload => range(5.0, 5.0, 10),
+                DisturbanceKind::Payload => range(5.0, 5.0, 12),
                 // The floor's μ is 2 (contact.friction); a wet floor is about 0.1-0.3.
                 DisturbanceKind::Friction => vec![1.0, 0.8, 0.6, 0.5, 0.4, 0.3, 0.25, 0.2, 0.15, 0.1, 0.05],
             };

@@ -319,7 +319,7 @@ pub fn plot_case(settings: &ScanSettings, disturbance: &Disturbance, dir: &Path)
     let stem = format!("case_{}_{}", disturbance.kind, disturbance.magnitude).replace('.', "_");
     let csv = dir.join(format!("{stem}.csv"));
     recorder.write_csv(&csv).map_err(|e| Error::io(format!("writing {}", csv.display()), e))?;
-    let title = format!("{}: {}", disturbance.label(), if outcome.survived { "survived" } else { "fell" });
+    let title = format!("{}: {}", disturbance.label(), if outcome.survived { "survived" } else { "not survived" });
     crate::plots::joint_angles(&dir.join(format!("{stem}_joint_angles.png")), &title, &recorder, None)?;
     let poses = crate::plots::poses(&recorder, 0.1)?;
     let floor = floor_profile(disturbance, &poses);

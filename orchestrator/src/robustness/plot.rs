@@ -61,7 +61,7 @@ pub fn survival_map(path: &Path, report: &RobustnessReport) -> Result<(), Error>
     }
     let legend_y = top + rows as i32 * cell_h + 12;
     root.draw(&Text::new(
-        "green: survived, red: fell; outlined: the kind's limit (the hardest value survived with every easier one)",
+        "green: survived, red: not (a fall, or no progress past the disturbance); outlined: the kind's limit (the hardest value survived with every easier one)",
         (8, legend_y),
         small,
     ))

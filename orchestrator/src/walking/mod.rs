@@ -365,6 +365,52 @@ pub fn walking_fitness(roles: WalkingRoles, stop_time: f64) -> Result<Fitness, S
     Ok(fitness)
 }
 
+/// The controller's load-feedback gains: non-zero makes the CPG closed loop.
+const FEEDBACK_GAINS: [&str; 2] = ["cpg.reset.gain", "cpg.adapt.gain"];
+/// The controller's load inputs, which a closed loop needs connected.
+const LOAD_INPUTS: [&str; 2] = ["grf_l.y", "grf_r.y"];
+
+/// Refuses, before anything runs, a walking system that would run something else than it
+/// says: a closed-loop controller (a feedback gain set non-zero, or optimised) whose load
+/// inputs are not connected (it would hear no heel strike and adapt to nothing), and a push
+/// held by the system file at a non-zero value (a push is a disturbance over time, applied as
+/// an input by `robustness` or a connection, not a constant force for the whole run).
+fn check_walking_inputs(system: &ResolvedSystem, roles: WalkingRoles, parameter_names: &[String]) -> Result<(), SystemError> {
+    let held = |fmu: usize, name: &str| -> Option<f64> {
+        let v = system.fmus[fmu].interface.variable(name)?;
+        system.fmus[fmu].start_values.iter().rev().find_map(|s| match s.value {
+            Value::Real(x) if s.value_reference == v.value_reference => Some(x),
+            _ => None,
+        })
+    };
+    let controller = &system.fmus[roles.controller];
+    let closed = FEEDBACK_GAINS
+        .iter()
+        .find(|&&gain| parameter_names.iter().any(|n| n == gain) || held(roles.controller, gain).is_some_and(|g| g != 0.0));
+    if let Some(gain) = closed {
+        for input in LOAD_INPUTS {
+            let connected = controller.interface.variables.iter().position(|v| v.name == input).is_some_and(|variable| {
+                system.connections.iter().any(|c| c.to.fmu == roles.controller && c.to.variable == variable)
+            });
+            if !connected {
+                return Err(SystemError::Invalid(format!(
+                    "{}.{gain} makes the CPG closed loop, but its load input {}.{input} is not connected: wire it from the body's {input} (by name, or a [[connection]])",
+                    controller.name, controller.name
+                )));
+            }
+        }
+    }
+    for push in ["push.x", "push.y"] {
+        if let Some(force) = held(roles.body, push).filter(|&f| f != 0.0) {
+            return Err(SystemError::Invalid(format!(
+                "{}.{push} = {force} N: the push is an input over time, not a parameter; hold it at 0 and apply pushes with `orchestrator robustness` (or connect it to a signal)",
+                system.fmus[roles.body].name
+            )));
+        }
+    }
+    Ok(())
+}
+
 /// The result of one walking run.
 #[derive(Debug, Clone, PartialEq)]
 pub struct WalkingOutcome {
@@ -415,6 +461,7 @@ impl WalkingEvaluator {
         let roles = system
             .walking
             .ok_or_else(|| SystemError::Invalid("not a walking system: add a [walking] table".into()))?;
+        check_walking_inputs(system, roles, parameter_names)?;
         let probe = WalkingProbe::new(system, roles)?;
         let controller = &system.fmus[roles.controller];
         let mut parameter_refs = Vec::with_capacity(parameter_names.len());
@@ -583,5 +630,71 @@ impl WalkingEvaluator {
             stop,
             steps: end.steps,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::system::{resolve, ConnectionEntry, SystemDescription};
+
+    fn walking(edit: impl FnOnce(&mut SystemDescription)) -> ResolvedSystem {
+        let mut description = SystemDescription::default_walking(std::path::Path::new("unused"));
+        edit(&mut description);
+        resolve(&description, monolithic::walking_interfaces()).expect("resolve against the cores")
+    }
+
+    fn refusal(system: &ResolvedSystem, names: &[String]) -> String {
+        match WalkingEvaluator::new(system, monolithic::walking_slaves(), names) {
+            Ok(_) => panic!("accepted"),
+            Err(e) => e.to_string(),
+        }
+    }
+
+    /// The walking system wired by explicit connections: every one by-name wiring makes, less
+    /// the controller's load inputs.
+    fn without_load_inputs(description: &mut SystemDescription) {
+        let by_name = resolve(description, monolithic::walking_interfaces()).expect("resolve");
+        description.connect_by_name = false;
+        description.connection = by_name
+            .connections
+            .iter()
+            .map(|c| (by_name.qualified_name(c.from), by_name.qualified_name(c.to)))
+            .filter(|(_, to)| !LOAD_INPUTS.iter().any(|input| to.ends_with(input)))
+            .map(|(from, to)| ConnectionEntry { from, to })
+            .collect();
+    }
+
+    #[test]
+    fn a_closed_loop_controller_needs_its_load_inputs_connected() {
+        let open = walking(without_load_inputs);
+        assert!(WalkingEvaluator::new(&open, monolithic::walking_slaves(), &[]).is_ok(), "open loop needs no loads");
+        let message = refusal(
+            &walking(|d| {
+                without_load_inputs(d);
+                d.fmu.get_mut("controller").expect("controller").parameters.insert("cpg.reset.gain".into(), toml::Value::Float(0.5));
+            }),
+            &[],
+        );
+        assert!(message.contains("controller.cpg.reset.gain makes the CPG closed loop") && message.contains("grf_l.y is not connected"), "{message}");
+        // Optimising a gain counts as closing the loop, whatever its start value.
+        let message = refusal(&open, &["cpg.adapt.gain".to_owned()]);
+        assert!(message.contains("cpg.adapt.gain"), "{message}");
+        // Wired by name (the default), the loop closes.
+        let wired = walking(|d| {
+            d.fmu.get_mut("controller").expect("controller").parameters.insert("cpg.reset.gain".into(), toml::Value::Float(0.5));
+        });
+        assert!(WalkingEvaluator::new(&wired, monolithic::walking_slaves(), &[]).is_ok());
+    }
+
+    #[test]
+    fn a_push_held_as_a_constant_is_refused() {
+        let message = refusal(
+            &walking(|d| {
+                d.fmu.get_mut("body").expect("body").parameters.insert("push.x".into(), toml::Value::Float(50.0));
+            }),
+            &[],
+        );
+        assert!(message.contains("body.push.x = 50 N: the push is an input over time"), "{message}");
     }
 }

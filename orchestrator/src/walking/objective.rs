@@ -57,7 +57,22 @@ pub struct ObjectiveSettings {
     /// directories.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub robust: Option<crate::robustness::battery::RobustSettings>,
+    /// `optimize --closed-loop`: also optimise the CPG's load feedback
+    /// ([`CLOSED_LOOP_PARAMETERS`], after the others). Absent from older run directories.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub closed_loop: bool,
 }
+
+/// The closed-loop CPG's parameters that `--closed-loop` optimises (docs/closed-loop-cpg.md),
+/// with their bounds: the phase-reset gain κ ∈ [0, 1] and the phase φ* a heel strike is meant to
+/// come at, the adaptive-frequency gain ε (1/s; at 8 the frequency's ripple is 0.03 Hz at 0.8 Hz
+/// and it converges within about 2 s) and the phase φ_F at which a leg's load share peaks.
+pub const CLOSED_LOOP_PARAMETERS: [(&str, (f64, f64)); 4] = [
+    ("cpg.reset.gain", (0.0, 1.0)),
+    ("cpg.reset.phase", (0.0, std::f64::consts::TAU)),
+    ("cpg.adapt.gain", (0.0, 8.0)),
+    ("cpg.adapt.phase", (0.0, std::f64::consts::TAU)),
+];
 
 /// The default bounds (Hz) of `cpg.frequency` when the objective asks for a speed: the stride
 /// frequencies of adults walking, from the slowest cadence band Tudor-Locke et al. name (60-79
@@ -151,7 +166,7 @@ impl WalkingObjective {
 
     /// The optimised controller parameters' names, in the position's order.
     pub fn parameter_names(&self) -> Vec<String> {
-        parameter_names(self.settings.frequency_bounds.is_some())
+        parameter_names(self.settings.frequency_bounds.is_some(), self.settings.closed_loop)
     }
 
     /// A fresh evaluator (FMUs or cores) for the calling thread.
@@ -173,9 +188,11 @@ impl WalkingObjective {
     }
 
     /// The position as a JSON object keyed by controller parameter names (the format of
-    /// `--params`): the 72 knot coordinates, and `cpg.frequency` for a 73rd value.
-    pub fn named_parameters(position: &[f64]) -> serde_json::Value {
-        let map: serde_json::Map<String, serde_json::Value> = parameter_names(position.len() > monolithic::controller_parameter_names().len())
+    /// `--params`): the 72 knot coordinates, then `cpg.frequency` and the closed-loop
+    /// parameters where optimised.
+    pub fn named_parameters(&self, position: &[f64]) -> serde_json::Value {
+        let map: serde_json::Map<String, serde_json::Value> = self
+            .parameter_names()
             .iter()
             .zip(position)
             .map(|(name, &value)| (name.clone(), serde_json::json!(value)))
@@ -191,6 +208,9 @@ impl optim::Objective for WalkingObjective {
     fn bounds(&self) -> Vec<(f64, f64)> {
         let mut bounds = monolithic::controller_parameter_bounds();
         bounds.extend(self.settings.frequency_bounds);
+        if self.settings.closed_loop {
+            bounds.extend(CLOSED_LOOP_PARAMETERS.iter().map(|(_, b)| *b));
+        }
         bounds
     }
 
@@ -234,6 +254,44 @@ impl optim::Objective for WalkingObjective {
             Some(robust) => robust_score(worker, x, robust, nominal, incumbent),
         }
     }
+}
+
+/// The phases (rad, in [0, 2π)) at which the walk of `position` puts its left and right heel
+/// strikes (the circular mean of each leg's CPG phase when its load first reaches the
+/// controller's 50 N threshold after the start-up) and at which a leg's load share peaks (the
+/// phase of the fundamental of F_L = (g_L − g_R)/(2·max(g_L + g_R, 50 N)) over φ_L): where a
+/// closed-loop CPG's reset and adaptation phases keep that gait as it is. A run without strikes
+/// gives the controller's defaults (0 and 0.6π).
+pub fn feedback_phases(objective: &WalkingObjective, position: &[f64]) -> Result<(f64, f64), Error> {
+    const THRESHOLD: f64 = 50.0;
+    let system = objective.system();
+    let mut recorder = crate::master::record::Recorder::new(system, &system.record);
+    objective.evaluator()?.run_with(position, &mut recorder)?;
+    let series = |name: &str| {
+        recorder
+            .series(name)
+            .ok_or_else(|| Error::Usage(format!("the walking system does not record {name}, which the closed loop's phases are measured from")))
+    };
+    let (time, load_l, load_r, phase_l, phase_r) = (recorder.times(), series("grf_l.y")?, series("grf_r.y")?, series("phase_l")?, series("phase_r")?);
+    let (mut strikes, mut share) = ((0.0, 0.0, 0usize), (0.0, 0.0));
+    for k in 1..time.len() {
+        if time[k] < crate::walking::scoring::STARTUP_TIME {
+            continue;
+        }
+        for (load, phase) in [(&load_l, &phase_l), (&load_r, &phase_r)] {
+            if load[k - 1] < THRESHOLD && load[k] >= THRESHOLD {
+                strikes = (strikes.0 + phase[k].sin(), strikes.1 + phase[k].cos(), strikes.2 + 1);
+            }
+        }
+        let (g_l, g_r) = (load_l[k].max(0.0), load_r[k].max(0.0));
+        let f = (g_l - g_r) / (2.0 * (g_l + g_r).max(THRESHOLD));
+        share = (share.0 + f * phase_l[k].sin(), share.1 + f * phase_l[k].cos());
+    }
+    let wrap = |angle: f64| angle.rem_euclid(std::f64::consts::TAU);
+    if strikes.2 == 0 {
+        return Ok((0.0, 0.6 * std::f64::consts::PI));
+    }
+    Ok((wrap(strikes.0.atan2(strikes.1)), wrap(share.0.atan2(share.1))))
 }
 
 /// The metrics a robust objective records after the others: how many of its cases the
@@ -321,11 +379,15 @@ fn run_at(worker: &mut WalkingEvaluator, x: &[f64], step: f64, fitness: FitnessK
     }
 }
 
-/// The knot coordinates' names, then [`FREQUENCY_PARAMETER`] if `with_frequency`.
-fn parameter_names(with_frequency: bool) -> Vec<String> {
+/// The knot coordinates' names, then [`FREQUENCY_PARAMETER`] if `with_frequency`, then
+/// [`CLOSED_LOOP_PARAMETERS`] if `closed_loop`.
+fn parameter_names(with_frequency: bool, closed_loop: bool) -> Vec<String> {
     let mut names = monolithic::controller_parameter_names().to_vec();
     if with_frequency {
         names.push(FREQUENCY_PARAMETER.to_owned());
+    }
+    if closed_loop {
+        names.extend(CLOSED_LOOP_PARAMETERS.iter().map(|(name, _)| (*name).to_owned()));
     }
     names
 }
@@ -347,6 +409,7 @@ mod tests {
             frequency_bounds: None,
             grf_limit: None,
             robust: None,
+            closed_loop: false,
         }
     }
 
