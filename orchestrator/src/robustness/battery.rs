@@ -91,13 +91,17 @@ impl Battery {
         let range = |from: f64, step: f64, count: usize| (0..count).map(|i| from + step * i as f64).collect::<Vec<_>>();
         let scan = |kind: DisturbanceKind| -> Scan {
             let grid = match kind {
-                // 5-100 N·s: up to 1.3 m/s of the 75 kg body's momentum.
-                DisturbanceKind::PushForward | DisturbanceKind::PushBackward => range(5.0, 5.0, 20),
-                DisturbanceKind::StepUp | DisturbanceKind::StepDown => range(1.0, 1.0, 15),
-                DisturbanceKind::SlopeUp | DisturbanceKind::SlopeDown => range(1.0, 1.0, 15),
+                // 5-150 N·s: up to 2 m/s of the 75 kg body's momentum.
+                DisturbanceKind::PushForward | DisturbanceKind::PushBackward => {
+                    [range(5.0, 5.0, 10), range(60.0, 10.0, 10)].concat()
+                }
+                // Up to a stair's 20 cm, then to 30 cm (the body allows ±thigh.length, 44 cm).
+                DisturbanceKind::StepUp | DisturbanceKind::StepDown => [range(1.0, 1.0, 20), range(22.0, 2.0, 5)].concat(),
+                // Up to the body's limit, 0.35 rad = 20.05°.
+                DisturbanceKind::SlopeUp | DisturbanceKind::SlopeDown => range(1.0, 1.0, 20),
                 DisturbanceKind::Payload => range(5.0, 5.0, 12),
-                // The floor's μ is 2 (contact.friction); a wet floor is about 0.1-0.3.
-                DisturbanceKind::Friction => vec![1.0, 0.8, 0.6, 0.5, 0.4, 0.3, 0.25, 0.2, 0.15, 0.1, 0.05],
+                // The floor's μ is 2 (contact.friction); a wet floor is about 0.1-0.3, ice 0.02-0.05.
+                DisturbanceKind::Friction => vec![1.0, 0.8, 0.6, 0.5, 0.4, 0.3, 0.25, 0.2, 0.15, 0.1, 0.07, 0.05, 0.03, 0.02],
             };
             Scan {
                 grid,

@@ -153,6 +153,7 @@ impl optim::Objective for Runs<'_> {
                 final_x: worker.probe().last_sample().pelvis_x,
                 finish_line: None,
                 push_started: None,
+                robust_fitness: outcome.fitness,
                 outcome,
             }),
         };

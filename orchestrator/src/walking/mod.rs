@@ -448,6 +448,9 @@ pub struct DisturbedOutcome {
     pub finish_line: Option<f64>,
     /// When the push began (s), for a push.
     pub push_started: Option<f64>,
+    /// The run's score for a robust objective: its fitness if survived, else
+    /// [`Fitness::score_not_survived`].
+    pub robust_fitness: f64,
 }
 
 impl WalkingEvaluator {
@@ -565,8 +568,16 @@ impl WalkingEvaluator {
         let after_push = push.as_ref().and_then(|p| p.ended_at_x);
         let finish_line = disturbance.finish_line(after_push, start_x);
         let survived = outcome.stop == StopReason::Completed && finish_line.is_some_and(|line| final_x >= line);
+        let robust_fitness = if survived {
+            outcome.fitness
+        } else {
+            // A push that never fired: short by the whole way after it.
+            let shortfall = finish_line.map_or(disturbance::FORWARD_AFTER, |line| line - final_x);
+            self.fitness.score_not_survived(&outcome.metrics, shortfall)
+        };
         Ok(DisturbedOutcome {
             survived,
+            robust_fitness,
             final_x,
             finish_line,
             push_started: push.and_then(|p| p.started),

@@ -316,7 +316,7 @@ fn robust_score(
             let fitness = match worker.run_disturbed(x, case, &mut crate::master::NoObserver) {
                 Ok(d) => {
                     survived += usize::from(d.survived);
-                    d.outcome.fitness
+                    d.robust_fitness
                 }
                 // The evaluator refuses only what the objective's checks let through by
                 // mistake: rank it worst, as a refused parameter set is.

@@ -728,6 +728,18 @@ impl Fitness {
         self.score_run(metrics, self.lasted(metrics.time))
     }
 
+    /// The fitness of a disturbed run the walker did not survive, `shortfall` metres short of
+    /// its finish line (a fall, or no progress past the disturbance): as a fall for the effort
+    /// fitness, less a metre's worth per metre short, so that an optimiser is not rewarded for
+    /// a gait that never reaches the step (and still sees which candidate got closer); the
+    /// report's fitness functions score by their metrics alone, as every run.
+    pub fn score_not_survived(&self, metrics: &RunMetrics, shortfall: f64) -> f64 {
+        match self.kind {
+            FitnessKind::Effort => self.score_run(metrics, false) - shortfall.max(0.0),
+            _ => self.score_run(metrics, false),
+        }
+    }
+
     /// The fitness of a run that `completed` (reached the stop time with no stop rule) or not;
     /// only the effort fitness asks (the report's score a run by its metrics alone).
     pub fn score_run(&self, metrics: &RunMetrics, completed: bool) -> f64 {
@@ -890,6 +902,19 @@ mod tests {
         assert!(f.score(&late_fall) > f.score(&early_fall));
         // Falling by the time left: 8 s left cost 8 more than 0.01 s left, less the 0.01.
         assert!((f.score(&late_fall) - f.score(&early_fall) - 7.99).abs() < 1e-6);
+    }
+
+    /// A disturbed run not survived scores as a fall for the effort, less its shortfall; the
+    /// report's fitness functions score it by its metrics, as any run.
+    #[test]
+    fn a_disturbance_not_survived_scores_as_a_fall_less_its_shortfall() {
+        let effort = Fitness::new(FitnessKind::Effort);
+        let stuck = walked(0.1, 10.0);
+        assert_eq!(effort.score_not_survived(&stuck, 2.5), -(FALL_COST + 2.5));
+        assert_eq!(effort.score_not_survived(&stuck, -1.0), -FALL_COST, "no reward for passing it");
+        assert!(effort.score_not_survived(&stuck, 0.5) > effort.score_not_survived(&stuck, 1.5));
+        let eq10 = Fitness::new(FitnessKind::Eq10);
+        assert_eq!(eq10.score_not_survived(&stuck, 2.5), eq10.score(&stuck));
     }
 
     /// A stop rule that fires at the very last sample ends a run of the full time: that run
