@@ -12,7 +12,8 @@
 //! grid = [0.6, 0.4, 0.3, 0.2]     # μ: from high to low
 //!
 //! # orchestrator optimize --robust battery.toml: each candidate also meets these
-//! combine = "worst"               # or "mean": of the nominal run and the cases
+//! combine = "survive"             # (default) the nominal score while every case is survived;
+//!                                 # "worst" or "mean": of the nominal run's and the cases' scores
 //! [[case]]
 //! kind = "push-forward"
 //! magnitude = 15
@@ -40,8 +41,14 @@ pub const DEFAULT_PHASES: [f64; 4] = [0.0, 0.25, 0.5, 0.75];
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Combine {
-    /// The worst score: every case must be survived.
+    /// The nominal run's score, as long as every case is survived; a case not survived scores
+    /// as a fall (the worst of those counts). The gait is tuned on its nominal run under the
+    /// constraint that it survive the cases: a slower walk up a ramp or under a load is no
+    /// worse a gait.
     #[default]
+    Survive,
+    /// The worst score of the nominal run and the cases, each by the objective's fitness (on a
+    /// ramp or under a load the speed penalty counts, too).
     Worst,
     /// The mean score over the nominal run and the cases.
     Mean,

@@ -310,13 +310,18 @@ fn robust_score(
 ) -> optim::Evaluation {
     use crate::robustness::battery::Combine;
     let (mut worst, mut sum, mut survived, mut ran) = (nominal.fitness, nominal.fitness, 0usize, 0usize);
-    let skip = robust.combine == Combine::Worst && !(nominal.fitness > incumbent);
-    if !skip {
+    // Both take the least of the scores, which cannot beat the incumbent if the nominal's does not.
+    let at_most_nominal = robust.combine != Combine::Mean;
+    if !(at_most_nominal && !(nominal.fitness > incumbent)) {
         for case in &robust.cases {
             let fitness = match worker.run_disturbed(x, case, &mut crate::master::NoObserver) {
                 Ok(d) => {
                     survived += usize::from(d.survived);
-                    d.robust_fitness
+                    match robust.combine {
+                        // A survived case does not bind.
+                        Combine::Survive if d.survived => f64::INFINITY,
+                        _ => d.robust_fitness,
+                    }
                 }
                 // The evaluator refuses only what the objective's checks let through by
                 // mistake: rank it worst, as a refused parameter set is.
@@ -327,13 +332,13 @@ fn robust_score(
                 worst = fitness;
             }
             sum += fitness;
-            if robust.combine == Combine::Worst && !(worst > incumbent) {
+            if at_most_nominal && !(worst > incumbent) {
                 break;
             }
         }
     }
     nominal.fitness = match robust.combine {
-        Combine::Worst => worst,
+        Combine::Survive | Combine::Worst => worst,
         Combine::Mean => sum / (1 + ran) as f64,
     };
     nominal.metrics.extend([survived as f64, ran as f64]);
@@ -464,6 +469,42 @@ mod tests {
         assert_eq!(worse(e(1.0, 0.0), e(1.0, 1.0)).metrics, vec![0.0]);
         assert!(worse(e(1.0, 0.0), e(f64::NAN, 1.0)).fitness.is_nan());
         assert!(worse(e(f64::NAN, 0.0), e(1.0, 1.0)).fitness.is_nan());
+    }
+
+    /// `survive` keeps the nominal score while every case is survived and scores a case not
+    /// survived as a fall; `worst` takes the cases' own scores.
+    #[test]
+    fn robust_cases_bind_only_when_not_survived_under_survive() {
+        use crate::robustness::battery::{Combine, RobustSettings};
+        use crate::walking::disturbance::{Disturbance, DisturbanceKind};
+        let gait: serde_json::Map<String, serde_json::Value> = serde_json::from_str(
+            &std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/gaits/effort-1.33.json")).expect("gait"),
+        )
+        .expect("json");
+        let objective_with = |cases: Vec<Disturbance>, combine| {
+            let mut s = settings(None);
+            s.fitness = FitnessKind::Effort;
+            s.stop_time = 10.0;
+            s.frequency_bounds = Some(DEFAULT_FREQUENCY_BOUNDS);
+            s.robust = (!cases.is_empty()).then_some(RobustSettings { combine, cases });
+            WalkingObjective::new(s).expect("objective")
+        };
+        let nominal = objective_with(vec![], Combine::Survive);
+        let x: Vec<f64> = nominal.parameter_names().iter().map(|n| gait[n].as_f64().expect("number")).collect();
+        let alone = nominal.evaluate(&mut nominal.new_worker().expect("worker"), &x);
+        let payload = Disturbance { kind: DisturbanceKind::Payload, magnitude: 5.0, phase: None };
+        let shove = Disturbance { kind: DisturbanceKind::PushForward, magnitude: 150.0, phase: Some(0.25) };
+        let survive = objective_with(vec![payload], Combine::Survive);
+        let scored = survive.evaluate(&mut survive.new_worker().expect("worker"), &x);
+        assert_eq!(scored.fitness, alone.fitness, "a survived case does not bind");
+        assert_eq!(scored.metrics[scored.metrics.len() - 2..], [1.0, 1.0]);
+        let worst = objective_with(vec![payload], Combine::Worst);
+        let scored = worst.evaluate(&mut worst.new_worker().expect("worker"), &x);
+        assert!(scored.fitness < alone.fitness, "the payload run costs more effort: {} vs {}", scored.fitness, alone.fitness);
+        let falls = objective_with(vec![payload, shove], Combine::Survive);
+        let scored = falls.evaluate(&mut falls.new_worker().expect("worker"), &x);
+        assert!(scored.fitness <= -1e6, "{}", scored.fitness);
+        assert_eq!(scored.metrics[scored.metrics.len() - 2..], [1.0, 2.0]);
     }
 
     #[test]
