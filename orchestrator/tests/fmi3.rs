@@ -8,7 +8,7 @@
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Command;
 use std::time::Instant;
 
 use orchestrator::fmu::FmiVersion;
@@ -17,6 +17,7 @@ use orchestrator::walking::WalkingEvaluator;
 use orchestrator::walking::monolithic;
 
 mod common;
+use common::cli;
 
 /// The FMI 2.0 and the FMI 3.0 FMU folders.
 fn fmu_dirs() -> (PathBuf, PathBuf) {
@@ -47,13 +48,6 @@ fn walking(body: &Path, controller: &Path) -> SystemDescription {
         description.fmu.get_mut(name).expect("walking FMU").path = path.to_owned();
     }
     description
-}
-
-fn cli(args: &[&str]) -> Output {
-    let output = Command::new(env!("CARGO_BIN_EXE_orchestrator")).args(args).output().expect("run orchestrator");
-    let stderr = String::from_utf8_lossy(&output.stderr);
-    assert!(!stderr.contains("panicked"), "the CLI panicked: {stderr}");
-    output
 }
 
 fn utf8(path: &Path) -> &str {

@@ -2,8 +2,6 @@
 //! (built by `cargo xtask fmu`, which CI runs before `cargo test`) and fail with a message
 //! saying so when those are missing.
 
-use std::path::Path;
-use std::process::Command;
 
 use orchestrator::master::record::Recorder;
 use orchestrator::system::{load_and_resolve, resolve, ResolvedSystem, SystemDescription};
@@ -12,7 +10,7 @@ use orchestrator::walking::scoring::StopReason;
 use orchestrator::walking::{load_fmi_slaves, WalkingEvaluator};
 
 mod common;
-use common::fmu_dir;
+use common::{cli, cli_in, fmu_dir};
 
 fn walking_description(stop_time: f64) -> SystemDescription {
     let mut description = SystemDescription::default_walking(&fmu_dir());
@@ -159,23 +157,6 @@ fn evaluators_on_parallel_threads() {
             assert_eq!(handle.join().expect("thread"), serial);
         }
     });
-}
-
-fn cli(args: &[&str]) -> std::process::Output {
-    cli_in(Path::new("."), args)
-}
-
-/// [`cli`] run from `dir`.
-fn cli_in(dir: &Path, args: &[&str]) -> std::process::Output {
-    let output = Command::new(env!("CARGO_BIN_EXE_orchestrator"))
-        .args(args)
-        .current_dir(dir)
-        .env("ORCHESTRATOR_FMU_DIR", fmu_dir())
-        .output()
-        .expect("run orchestrator");
-    let stderr = String::from_utf8_lossy(&output.stderr);
-    assert!(!stderr.contains("panicked"), "the CLI panicked: {stderr}");
-    output
 }
 
 #[test]

@@ -2,16 +2,8 @@
 //! the in-process cores, their agreement, the survival rule, a robust optimisation, bad input.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 mod common;
-
-fn orchestrator(args: &[&str]) -> Output {
-    let output = Command::new(env!("CARGO_BIN_EXE_orchestrator")).args(args).output().expect("run orchestrator");
-    let stderr = String::from_utf8_lossy(&output.stderr);
-    assert!(!stderr.contains("panicked"), "the CLI panicked: {stderr}");
-    output
-}
 
 fn text(path: &Path) -> &str {
     path.to_str().expect("a UTF-8 path")
@@ -47,7 +39,7 @@ fn a_short_scan_through_the_fmus_matches_the_cores_and_scores_a_fall() {
             "--fmu-dir", text(&fmu_dir), "--plot-case", "push-forward:150:0.25",
         ];
         args.extend(extra);
-        let output = orchestrator(&args);
+        let output = common::cli(&args);
         let stdout = String::from_utf8_lossy(&output.stdout);
         assert!(output.status.success(), "{stdout}\n{}", String::from_utf8_lossy(&output.stderr));
         assert!(stdout.contains("push-forward") && stdout.contains("payload"), "{stdout}");
@@ -81,15 +73,15 @@ fn bad_batteries_and_cases_are_refused_before_anything_runs() {
     ] {
         let battery = write(dir.path(), "bad.toml", contents);
         let out = dir.path().join("out");
-        let output = orchestrator(&["robustness", "--in-process", "--battery", text(&battery), "--out-dir", text(&out)]);
+        let output = common::cli(&["robustness", "--in-process", "--battery", text(&battery), "--out-dir", text(&out)]);
         let stderr = String::from_utf8_lossy(&output.stderr);
         assert_eq!(output.status.code(), Some(1), "{contents}: {stderr}");
         assert!(stderr.contains(needle), "{contents}: {stderr}");
         assert!(!out.exists(), "nothing is written for a refused battery");
     }
-    let output = orchestrator(&["robustness", "--in-process", "--stop-time", "2", "--battery", text(&write(dir.path(), "p.toml", SMALL))]);
+    let output = common::cli(&["robustness", "--in-process", "--stop-time", "2", "--battery", text(&write(dir.path(), "p.toml", SMALL))]);
     assert!(String::from_utf8_lossy(&output.stderr).contains("a push waits 4 s"), "{}", String::from_utf8_lossy(&output.stderr));
-    let output = orchestrator(&["robustness", "--in-process", "--plot-case", "push-forward:10"]);
+    let output = common::cli(&["robustness", "--in-process", "--plot-case", "push-forward:10"]);
     assert_eq!(output.status.code(), Some(2), "a malformed --plot-case is a usage error");
 }
 
@@ -106,7 +98,7 @@ fn a_short_robust_optimisation_through_the_fmus() {
     );
     let run = |name: &str, threads: &str| {
         let run_dir = dir.path().join(name);
-        let output = orchestrator(&[
+        let output = common::cli(&[
             "optimize", "--quiet", "--fitness", "effort", "--optimizer", "cmaes", "--evaluations", "8", "--population", "4",
             "--init", text(&gait()), "--sigma0", "0.02", "--stop-time", "6", "--seed", "3", "--threads", threads,
             "--fmu-dir", text(&fmu_dir), "--robust", text(&battery), "--run-dir", text(&run_dir),
@@ -121,13 +113,13 @@ fn a_short_robust_optimisation_through_the_fmus() {
     assert!(history.lines().next().expect("header").contains("cases_survived"), "{history}");
     let config: serde_json::Value = serde_json::from_str(&read(one.join("config.json"))).expect("json");
     assert_eq!(config["objective"]["robust"]["cases"].as_array().map(Vec::len), Some(2), "{config}");
-    let resumed = orchestrator(&["optimize", "--resume", text(&one), "--robust", text(&battery)]);
+    let resumed = common::cli(&["optimize", "--resume", text(&one), "--robust", text(&battery)]);
     assert!(String::from_utf8_lossy(&resumed.stderr).contains("--robust cannot change a resumed run"));
     // A battery without cases, or with a push the runs end before, is refused.
     let empty = write(dir.path(), "empty.toml", "[scan.payload]\ngrid = [5]\n");
-    let refused = orchestrator(&["optimize", "--in-process", "--robust", text(&empty), "--run-dir", text(&dir.path().join("x"))]);
+    let refused = common::cli(&["optimize", "--in-process", "--robust", text(&empty), "--run-dir", text(&dir.path().join("x"))]);
     assert!(String::from_utf8_lossy(&refused.stderr).contains("no [[case]]"));
-    let short = orchestrator(&[
+    let short = common::cli(&[
         "optimize", "--in-process", "--stop-time", "1", "--robust", text(&battery), "--run-dir", text(&dir.path().join("y")),
     ]);
     assert!(String::from_utf8_lossy(&short.stderr).contains("a push waits"), "{}", String::from_utf8_lossy(&short.stderr));

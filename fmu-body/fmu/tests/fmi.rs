@@ -200,15 +200,7 @@ fn fmu_state_carries_the_step_mean_ground_force() {
     }
     let at_save = read(&fmu);
     assert_ne!(at_save[1], at_save[4], "the mean is not the instantaneous force");
-    let mut saved = std::ptr::null_mut();
-    assert_eq!(unsafe { body::fmi2GetFMUstate(fmu.c, &mut saved) }, fmi2Status::fmi2OK);
-    let mut size = 0;
-    assert_eq!(unsafe { body::fmi2SerializedFMUstateSize(fmu.c, saved, &mut size) }, fmi2Status::fmi2OK);
-    let mut bytes = vec![0u8; size];
-    assert_eq!(
-        unsafe { body::fmi2SerializeFMUstate(fmu.c, saved, bytes.as_mut_ptr().cast(), size) },
-        fmi2Status::fmi2OK
-    );
+    let (saved, bytes) = saved_state(&fmu);
     let t_saved = fmu.time;
     let run = |fmu: &mut Fmu| {
         for _ in 0..30 {
@@ -225,7 +217,7 @@ fn fmu_state_carries_the_step_mean_ground_force() {
     let mut other = Fmu::started(&scenario::standing());
     let mut from_bytes = std::ptr::null_mut();
     assert_eq!(
-        unsafe { body::fmi2DeSerializeFMUstate(other.c, bytes.as_ptr().cast(), size, &mut from_bytes) },
+        unsafe { body::fmi2DeSerializeFMUstate(other.c, bytes.as_ptr().cast(), bytes.len(), &mut from_bytes) },
         fmi2Status::fmi2OK
     );
     assert_eq!(unsafe { body::fmi2SetFMUstate(other.c, from_bytes) }, fmi2Status::fmi2OK);
@@ -306,15 +298,7 @@ fn fmu_state_carries_the_push() {
     for _ in 0..100 {
         assert_eq!(fmu.step(1e-3), fmi2Status::fmi2OK);
     }
-    let mut saved = std::ptr::null_mut();
-    assert_eq!(unsafe { body::fmi2GetFMUstate(fmu.c, &mut saved) }, fmi2Status::fmi2OK);
-    let mut size = 0;
-    assert_eq!(unsafe { body::fmi2SerializedFMUstateSize(fmu.c, saved, &mut size) }, fmi2Status::fmi2OK);
-    let mut bytes = vec![0u8; size];
-    assert_eq!(
-        unsafe { body::fmi2SerializeFMUstate(fmu.c, saved, bytes.as_mut_ptr().cast(), size) },
-        fmi2Status::fmi2OK
-    );
+    let (saved, bytes) = saved_state(&fmu);
     let t_saved = fmu.time;
     let run = |fmu: &mut Fmu| {
         for _ in 0..100 {
@@ -334,7 +318,7 @@ fn fmu_state_carries_the_push() {
     let mut other = Fmu::started(&scenario::standing());
     let mut from_bytes = std::ptr::null_mut();
     assert_eq!(
-        unsafe { body::fmi2DeSerializeFMUstate(other.c, bytes.as_ptr().cast(), size, &mut from_bytes) },
+        unsafe { body::fmi2DeSerializeFMUstate(other.c, bytes.as_ptr().cast(), bytes.len(), &mut from_bytes) },
         fmi2Status::fmi2OK
     );
     assert_eq!(unsafe { body::fmi2SetFMUstate(other.c, from_bytes) }, fmi2Status::fmi2OK);
@@ -468,4 +452,18 @@ fn invalid_ground_geometry_fails_initialisation_with_its_message() {
         fmu.enter_initialization();
         assert_eq!(fmu.set_real(&[vr(name)], &[f64::NAN]), fmi2Status::fmi2Error, "{name} = NaN");
     }
+}
+
+/// The FMU's state now: `fmi2GetFMUstate` and its serialised bytes.
+fn saved_state(fmu: &Fmu) -> (*mut std::ffi::c_void, Vec<u8>) {
+    let mut saved = std::ptr::null_mut();
+    assert_eq!(unsafe { body::fmi2GetFMUstate(fmu.c, &mut saved) }, fmi2Status::fmi2OK);
+    let mut size = 0;
+    assert_eq!(unsafe { body::fmi2SerializedFMUstateSize(fmu.c, saved, &mut size) }, fmi2Status::fmi2OK);
+    let mut bytes = vec![0u8; size];
+    assert_eq!(
+        unsafe { body::fmi2SerializeFMUstate(fmu.c, saved, bytes.as_mut_ptr().cast(), size) },
+        fmi2Status::fmi2OK
+    );
+    (saved, bytes)
 }
