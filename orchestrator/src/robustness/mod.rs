@@ -60,6 +60,8 @@ pub struct KindResult {
     /// The kind's limit: the hardest magnitude survived with every easier one, at every phase;
     /// `None`: the easiest already fell.
     pub limit: Option<f64>,
+    /// Every grid value survived at every phase: the true limit lies beyond the grid.
+    pub beyond_grid: bool,
 }
 
 impl KindResult {
@@ -261,6 +263,7 @@ pub fn scan(settings: &ScanSettings, battery: &Battery) -> Result<RobustnessRepo
             survived,
             survived_in_a_row,
             limit: level.checked_sub(1).map(|i| scan.grid[i]),
+            beyond_grid: level == scan.grid.len(),
         });
     }
     Ok(RobustnessReport {
@@ -285,7 +288,8 @@ impl RobustnessReport {
         ));
         out.push_str(&format!("{:<14} {:>10} {:>6}  {:<}\n", "kind", "limit", "unit", "survived per grid value (phases: rows)"));
         for k in &self.kinds {
-            let limit = k.limit.map_or_else(|| "none".to_owned(), |l| format!("{l}"));
+            let beyond = if k.beyond_grid { "≥ " } else { "" };
+            let limit = k.limit.map_or_else(|| "none".to_owned(), |l| format!("{beyond}{l}"));
             for (row, (phase, survived)) in k.phases.iter().zip(&k.survived).enumerate() {
                 let marks: String = survived.iter().map(|&s| if s { '+' } else { '.' }).collect();
                 let phase = phase.map_or_else(String::new, |p| format!(" at {:>3.0} %", 100.0 * p));
