@@ -249,6 +249,8 @@ pub enum Error {
     Optimize(String),
     #[error("battery {path}: {message}")]
     Battery { path: PathBuf, message: String },
+    #[error("subject {path}: {message}")]
+    Subject { path: PathBuf, message: String },
     #[error("{0}")]
     Usage(String),
 }

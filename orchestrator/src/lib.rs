@@ -32,6 +32,7 @@ pub mod report;
 pub mod robustness;
 pub mod scenarios;
 pub mod ssp;
+pub mod subject;
 pub mod system;
 pub mod walking;
 

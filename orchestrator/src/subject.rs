@@ -1,0 +1,189 @@
+//! Subjects: who walks in the exoskeleton, and which exoskeleton (#22). A subject file
+//! (`--subject subject.toml` for `simulate`, `scenario`, `optimize` and `robustness`):
+//!
+//! ```toml
+//! height = 1.55           # m: the body's subject.height (segments from Winter's proportions)
+//! mass = 50               # kg: subject.mass
+//! exoskeleton = "indego"  # a preset of orchestrator/exo/ (indego, rewalk, ekso) or a path to one
+//! [body]                  # any body parameter, over the derived and the preset's values
+//! "exo.thigh.mass" = 3.5
+//! ```
+//!
+//! Every key is optional; the result is a set of the body FMU's parameters, checked against the
+//! body like any system file's, plus the standing start's pelvis height for this body.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::Error;
+
+/// The exoskeleton presets shipped with the orchestrator (`orchestrator/exo/*.toml`), built in so
+/// that they work outside the checkout.
+pub const PRESETS: [(&str, &str); 3] = [
+    ("indego", include_str!("../exo/indego.toml")),
+    ("rewalk", include_str!("../exo/rewalk.toml")),
+    ("ekso", include_str!("../exo/ekso.toml")),
+];
+
+/// A subject file, as written.
+#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SubjectFile {
+    height: Option<f64>,
+    mass: Option<f64>,
+    exoskeleton: Option<String>,
+    #[serde(default)]
+    body: BTreeMap<String, f64>,
+}
+
+/// An exoskeleton preset file.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PresetFile {
+    name: String,
+    total_mass: f64,
+    body: BTreeMap<String, f64>,
+}
+
+/// A subject, resolved: the body parameters it sets, in a fixed order. Recorded in a run
+/// directory's `config.json` (`ObjectiveSettings::subject`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Subject {
+    /// Where it came from (for messages and the record).
+    pub source: String,
+    /// The exoskeleton preset's name, if any.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub exoskeleton: Option<String>,
+    /// Body parameters by FMI name: `subject.height`, `subject.mass`, the preset's and the
+    /// file's `[body]` values (later ones win).
+    pub body: BTreeMap<String, f64>,
+}
+
+impl Subject {
+    /// Reads a subject file; a relative preset path is relative to the file.
+    pub fn from_file(path: &Path) -> Result<Self, Error> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::io(format!("reading subject {}", path.display()), e))?;
+        Self::parse(&text, path)
+    }
+
+    /// Parses subject text; `path` names it in messages and anchors a relative preset path.
+    pub fn parse(text: &str, path: &Path) -> Result<Self, Error> {
+        let bad = |message: String| Error::Subject {
+            path: path.to_owned(),
+            message,
+        };
+        let file: SubjectFile = toml::from_str(text).map_err(|e| bad(e.to_string()))?;
+        let mut body = BTreeMap::new();
+        for (key, value) in [("subject.height", file.height), ("subject.mass", file.mass)] {
+            if let Some(value) = value {
+                // The body checks the range the proportions hold for; here only what is no number.
+                if !(value.is_finite() && value > 0.0) {
+                    return Err(bad(format!("{key} = {value}: must be a positive number")));
+                }
+                body.insert(key.to_owned(), value);
+            }
+        }
+        let exoskeleton = match &file.exoskeleton {
+            None => None,
+            Some(name) => {
+                let preset = preset(name, path.parent().unwrap_or(Path::new("."))).map_err(bad)?;
+                body.extend(preset.body);
+                Some(preset.name)
+            }
+        };
+        for (key, value) in file.body {
+            if !value.is_finite() {
+                return Err(bad(format!("[body] {key} = {value}: not a finite number")));
+            }
+            body.insert(key, value);
+        }
+        Ok(Subject {
+            source: path.display().to_string(),
+            exoskeleton,
+            body,
+        })
+    }
+
+    /// The body parameters as system-file values.
+    pub fn body_values(&self) -> impl Iterator<Item = (String, toml::Value)> + '_ {
+        self.body.iter().map(|(k, &v)| (k.clone(), toml::Value::Float(v)))
+    }
+}
+
+/// The preset `name` (built in) or the preset file at `name` (relative to `base`), checked:
+/// its exoskeleton masses add up to its stated total.
+fn preset(name: &str, base: &Path) -> Result<PresetFile, String> {
+    let (text, source) = match PRESETS.iter().find(|(n, _)| *n == name) {
+        Some((n, text)) => ((*text).to_owned(), format!("preset {n}")),
+        None if name.ends_with(".toml") => {
+            let path: PathBuf = base.join(name);
+            let text = std::fs::read_to_string(&path).map_err(|e| format!("exoskeleton {}: {e}", path.display()))?;
+            (text, path.display().to_string())
+        }
+        None => {
+            let names: Vec<&str> = PRESETS.iter().map(|(n, _)| *n).collect();
+            let hint = crate::error::closest_name(name, names.iter().copied()).map_or_else(String::new, |c| format!(" (did you mean {c}?)"));
+            return Err(format!("unknown exoskeleton {name:?}{hint}: the presets are {} (or give a .toml file)", names.join(", ")));
+        }
+    };
+    let preset: PresetFile = toml::from_str(&text).map_err(|e| format!("{source}: {e}"))?;
+    for (key, value) in &preset.body {
+        if !key.starts_with("exo.") || !value.is_finite() {
+            return Err(format!("{source}: {key} = {value}: a preset sets finite exo.* values only"));
+        }
+    }
+    // Both legs carry the thigh, shank and foot parts.
+    let sum: f64 = preset
+        .body
+        .iter()
+        .filter(|(k, _)| k.ends_with(".mass"))
+        .map(|(k, v)| if k.starts_with("exo.pelvis") { *v } else { 2.0 * v })
+        .sum();
+    if (sum - preset.total_mass).abs() > 1e-9 * preset.total_mass.max(1.0) {
+        return Err(format!("{source}: its masses add up to {sum} kg, not its total_mass {} kg", preset.total_mass));
+    }
+    Ok(preset)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(text: &str) -> Result<Subject, String> {
+        Subject::parse(text, Path::new("s.toml")).map_err(|e| e.to_string())
+    }
+
+    #[test]
+    fn every_preset_adds_up_to_its_published_total() {
+        for (name, _) in PRESETS {
+            let preset = preset(name, Path::new(".")).unwrap_or_else(|e| panic!("{e}"));
+            assert!(preset.total_mass >= 12.0 && preset.total_mass <= 25.0, "{name}: {}", preset.total_mass);
+        }
+    }
+
+    #[test]
+    fn a_subject_sets_height_mass_preset_and_overrides_in_that_order() {
+        let subject = parse("height = 1.55\nmass = 50\nexoskeleton = \"indego\"\n[body]\n\"exo.thigh.mass\" = 3.5\n").expect("valid");
+        assert_eq!(subject.exoskeleton.as_deref(), Some("Indego"));
+        assert_eq!(subject.body["subject.height"], 1.55);
+        assert_eq!(subject.body["exo.pelvis.mass"], 3.0);
+        assert_eq!(subject.body["exo.thigh.mass"], 3.5, "the file's [body] wins over the preset");
+        assert!(parse("").expect("empty").body.is_empty());
+    }
+
+    #[test]
+    fn bad_subjects_are_refused_naming_the_value() {
+        for (text, needle) in [
+            ("height = -1.7\n", "subject.height = -1.7"),
+            ("mass = 0\n", "subject.mass = 0"),
+            ("exoskeleton = \"rewolk\"\n", "unknown exoskeleton \"rewolk\" (did you mean rewalk?)"),
+            ("exoskeleton = \"missing.toml\"\n", "missing.toml"),
+            ("weight = 70\n", "unknown field"),
+        ] {
+            let message = parse(text).expect_err(text);
+            assert!(message.contains(needle), "{text}: {message}");
+        }
+    }
+}
