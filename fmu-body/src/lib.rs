@@ -35,6 +35,7 @@ pub mod model;
 pub mod params;
 pub mod scenario;
 pub mod simulation;
+pub mod subject;
 
 pub use model::{dof, BodyModel, JOINT_NAMES, NC, NJ, NQ};
 pub use params::{BodyParams, Method, ParamError};

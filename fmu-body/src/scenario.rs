@@ -5,6 +5,7 @@ use std::f64::consts::FRAC_PI_4;
 
 use crate::model::{dof, NJ, NQ};
 use crate::params::BodyParams;
+use crate::subject::Subject;
 
 /// Parameters and start values of a run.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -63,29 +64,50 @@ pub fn slide() -> Scenario {
 /// Without an exoskeleton torque the passive knees slowly buckle; the tests and benches hold
 /// the posture with a joint PD law applied through the torque inputs.
 pub fn standing() -> Scenario {
-    let params = BodyParams {
+    standing_body(BodyParams {
         trunk_fixed: false,
         ..BodyParams::default()
-    };
-    let s = &params.segments;
+    })
+}
+
+/// [`standing`] for a subject of another height and mass: its segments and passive moments
+/// ([`Subject::derived`]); the angles are the same, so the stance scales with the legs.
+pub fn standing_subject(subject: Subject) -> Scenario {
+    let derived = subject.derived();
+    standing_body(BodyParams {
+        trunk_fixed: false,
+        segments: derived.segments,
+        passive: derived.passive,
+        ..BodyParams::default()
+    })
+}
+
+/// The standing posture of [`standing`] for the body `params` (any segments): the pelvis
+/// height puts the feet flat on the ground at its contact depth under the body's weight.
+pub fn standing_body(params: BodyParams) -> Scenario {
     let hip = 0.06_f64;
     let mut q0 = [0.0; NQ];
     q0[dof::HIP_L] = hip;
     q0[dof::ANKLE_L] = -hip;
     q0[dof::HIP_R] = -hip;
     q0[dof::ANKLE_R] = hip;
-    // Sole (heel and toe, y = −0.07 in the foot frame) at the depth where four points carry
-    // the weight: k·δ³ = m·g/4.
-    let weight =
-        params.gravity * (s.trunk.mass + 2.0 * (s.thigh.mass + s.shank.mass + s.foot.mass));
-    let depth = (weight / 4.0 / params.contact.stiffness).cbrt();
-    q0[dof::PELVIS_Y] = params.ground_height - depth - s.foot.heel_y
-        + (s.thigh.length + s.shank.length) * hip.cos();
+    q0[dof::PELVIS_Y] = standing_pelvis_height(&params, hip);
     Scenario {
         params,
         q0,
         qd0: [0.0; NQ],
     }
+}
+
+/// Hip-centre height (m) at which both feet, flat (ankle = −hip), have their sole at the depth
+/// where four points carry the weight, `k·δ³ = m·g/4`, with both hips at ±`hip` and the knees
+/// straight: `ground − δ − heel_y + (thigh + shank)·cos(hip)`.
+pub fn standing_pelvis_height(params: &BodyParams, hip: f64) -> f64 {
+    let s = &params.segments;
+    let weight =
+        params.gravity * (s.trunk.mass + 2.0 * (s.thigh.mass + s.shank.mass + s.foot.mass));
+    let depth = (weight / 4.0 / params.contact.stiffness).cbrt();
+    params.ground_height - depth - s.foot.heel_y + (s.thigh.length + s.shank.length) * hip.cos()
 }
 
 /// Joint PD gains of [`hold_posture`]: stiffness (N·m/rad) and damping (N·m·s/rad).
