@@ -3,7 +3,8 @@
 //! [`generalized_forces`], which also subtracts the velocity-product terms) → [`solve`].
 //!
 //! ## Formulation
-//! The pelvis is a massless frame on two sliders that cannot rotate, so every segment's
+//! The pelvis is a frame on two sliders that cannot rotate (massless but for an exoskeleton
+//! part, whose mass only adds to `m`), so every segment's
 //! orientation is an *absolute* angle that is a sum of joint angles: trunk `φ_t = back`, and per
 //! leg thigh `φ₁ = hip`, shank `φ₂ = hip + knee`, foot `φ₃ = hip + knee + ankle`. The
 //! dynamics are derived in the absolute coordinates `z = (x, y, φ_t, φ₁ᴸ, φ₂ᴸ, φ₃ᴸ, φ₁ᴿ, φ₂ᴿ, φ₃ᴿ)`
@@ -16,7 +17,11 @@
 //! `∂p/∂φ_i = perp(R(φ_i) r_i)`, and its velocity-product ("bias") acceleration is
 //! `a = −Σ_i φ̇_i² R(φ_i) r_i`. Summing masses along each chain turns everything into three
 //! first mass moments per leg, `G₁ = (m₁d₁ + (m₂+m₃)L₁)·e(φ₁)`, `G₂ = (m₂d₂ + m₃L₂)·e(φ₂)`,
-//! `G₃ = m₃·R(φ₃)·c_foot` (e(φ) the unit vector down the segment), plus `G_t` for the trunk:
+//! `G₃ = m₃·R(φ₃)·c_foot` (e(φ) the unit vector down the segment), plus `G_t` for the trunk.
+//! With an exoskeleton (`crate::exo`) each `m_i`, `I_i` is the segment and its part combined,
+//! and a centre of mass off the thigh's or shank's axis adds `m_i c_iₓ·perp(e(φ_i))` to `G_i`
+//! (`perp(e)` the frame's x axis): every term below holds for any vector `G_i`, only the
+//! constant diagonals take `|c_i|²` for `d_i²`.
 //!
 //! * `M_PP = m·I₂`, `M_Pφi = perp(G_i)` (a column), `M_tt = I_t + m_t d_t²`,
 //!   `M₁₂ = W_knee·G₂`, `M₁₃ = W_knee·G₃`, `M₂₃ = W_ankle·G₃` (W the hip→knee and knee→ankle
@@ -112,11 +117,16 @@ impl Kinematics {
             + perp(&l.contact_offsets[point]) * l.omega.z
     }
 
-    /// Whole-body centre of mass (m): `P + (G_t + Σ G_i)/m`.
+    /// Whole-body centre of mass (m): `P + (G_t + G_p + Σ G_i)/m`, `G_p` the pelvis frame's
+    /// constant exoskeleton moment.
     pub fn center_of_mass(&self, model: &BodyModel) -> Vector2<f64> {
         let mut moment = self.trunk_moment;
         for leg in &self.legs {
             moment += leg.moments[0] + leg.moments[1] + leg.moments[2];
+        }
+        // Only with a pelvis part: adding 0 could turn a −0.0 into +0.0.
+        if model.pelvis_moment != [0.0; 2] {
+            moment += Vector2::from(model.pelvis_moment);
         }
         self.pelvis + moment / model.total_mass
     }
@@ -161,15 +171,18 @@ pub fn kinematics(model: &BodyModel, q: &VectorQ, qd: &VectorQ) -> Kinematics {
         let w1 = qd[base];
         let w2 = w1 + qd[base + 1];
         let w3 = w2 + qd[base + 2];
+        let (g1, g2) = if c.off_axis {
+            // `perp(e)` is the segment frame's x axis: the moment across the segment.
+            let [a1, a2] = c.across_moments;
+            (e1 * c.thigh_moment + perp(&e1) * a1, e2 * c.shank_moment + perp(&e2) * a2)
+        } else {
+            (e1 * c.thigh_moment, e2 * c.shank_moment)
+        };
         LegKinematics {
             omega: Vector3::new(w1, w2, w3),
             knee: e1 * c.thigh_length,
             ankle: e2 * c.shank_length,
-            moments: [
-                e1 * c.thigh_moment,
-                e2 * c.shank_moment,
-                rotate(c.foot_moment),
-            ],
+            moments: [g1, g2, rotate(c.foot_moment)],
             contact_offsets: [rotate(c.contact_points[0]), rotate(c.contact_points[1])],
         }
     };

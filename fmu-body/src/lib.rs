@@ -30,6 +30,7 @@
 
 pub mod contact;
 pub mod dynamics;
+pub mod exo;
 pub mod fastmath;
 pub mod model;
 pub mod params;

@@ -4,6 +4,7 @@
 use crate::contact::{hunt_crossley_damping, Ground};
 use serde::{Deserialize, Serialize};
 
+use crate::exo::RigidBody;
 use crate::params::{BodyParams, ParamError};
 
 /// Number of generalised coordinates.
@@ -48,6 +49,14 @@ pub struct LegConstants {
     pub thigh_moment: f64,
     /// Same for the shank about the knee (`m₂d₂ + m₃L₂`, kg·m).
     pub shank_moment: f64,
+    /// The thigh's and the shank's first moments across the segment, along its frame's x
+    /// (`m₁c₁ₓ`, `m₂c₂ₓ`, kg·m): 0 unless an exoskeleton part's centre of mass is off the axis.
+    #[serde(default)]
+    pub across_moments: [f64; 2],
+    /// Whether `across_moments` is non-zero: only then do the kinematics rotate it (the
+    /// on-axis legs keep their operations, and their trajectories, bit for bit).
+    #[serde(default)]
+    pub off_axis: bool,
     /// Foot mass times its centre of mass in the foot frame (kg·m).
     pub foot_moment: [f64; 2],
     pub thigh_length: f64,
@@ -87,6 +96,10 @@ pub struct BodyModel {
     pub trunk_inertia_hip: f64,
     /// Trunk mass times its centre-of-mass height above the hip (kg·m).
     pub trunk_moment: f64,
+    /// The pelvis frame's exoskeleton mass times its centre of mass from the hip centre
+    /// (kg·m, world x and y: the frame does not rotate); 0 without one.
+    #[serde(default)]
+    pub pelvis_moment: [f64; 2],
     pub leg: LegConstants,
     pub passive: PassiveConstants,
     /// Hunt-Crossley damping c derived from the restitution (s/m).
@@ -114,22 +127,58 @@ impl BodyModel {
     pub fn new(params: BodyParams) -> Result<BodyModel, ParamError> {
         params.validate()?;
         let s = &params.segments;
-        let (m1, m2, m3) = (s.thigh.mass, s.shank.mass, s.foot.mass);
         let (l1, l2) = (s.thigh.length, s.shank.length);
-        let (d1, d2) = (s.thigh.com, s.shank.com);
         let foot = &s.foot;
-        let leg = LegConstants {
-            diag: [
-                s.thigh.inertia + m1 * d1 * d1 + (m2 + m3) * l1 * l1,
-                s.shank.inertia + m2 * d2 * d2 + m3 * l2 * l2,
-                foot.inertia + m3 * (foot.com_x * foot.com_x + foot.com_y * foot.com_y),
-            ],
-            thigh_moment: m1 * d1 + (m2 + m3) * l1,
-            shank_moment: m2 * d2 + m3 * l2,
-            foot_moment: [m3 * foot.com_x, m3 * foot.com_y],
-            thigh_length: l1,
-            shank_length: l2,
-            contact_points: [[foot.heel_x, foot.heel_y], [foot.toe_x, foot.toe_y]],
+        let contact_points = [[foot.heel_x, foot.heel_y], [foot.toe_x, foot.toe_y]];
+        let leg = if params.exo.legs_are_massless() {
+            // The human segments alone, in the operations (and roundings) of before #22.
+            let (m1, m2, m3) = (s.thigh.mass, s.shank.mass, foot.mass);
+            let (d1, d2) = (s.thigh.com, s.shank.com);
+            LegConstants {
+                diag: [
+                    s.thigh.inertia + m1 * d1 * d1 + (m2 + m3) * l1 * l1,
+                    s.shank.inertia + m2 * d2 * d2 + m3 * l2 * l2,
+                    foot.inertia + m3 * (foot.com_x * foot.com_x + foot.com_y * foot.com_y),
+                ],
+                thigh_moment: m1 * d1 + (m2 + m3) * l1,
+                shank_moment: m2 * d2 + m3 * l2,
+                across_moments: [0.0; 2],
+                off_axis: false,
+                foot_moment: [m3 * foot.com_x, m3 * foot.com_y],
+                thigh_length: l1,
+                shank_length: l2,
+                contact_points,
+            }
+        } else {
+            // Each segment and its exoskeleton part as one rigid body; the limbs' centres of
+            // mass in their frames (y up the segment), so `−c_y` is today's `d`.
+            let exo = &params.exo;
+            let limb = |l: &crate::params::LimbParams, part| {
+                RigidBody { mass: l.mass, com: [0.0, -l.com], inertia: l.inertia }.combine(part)
+            };
+            let thigh = limb(&s.thigh, &exo.thigh);
+            let shank = limb(&s.shank, &exo.shank);
+            let f = RigidBody { mass: foot.mass, com: [foot.com_x, foot.com_y], inertia: foot.inertia }
+                .combine(&exo.foot);
+            let (m1, m2, m3) = (thigh.mass, shank.mass, f.mass);
+            let norm2 = |c: [f64; 2]| c[0] * c[0] + c[1] * c[1];
+            let across_moments = [m1 * thigh.com[0], m2 * shank.com[0]];
+            LegConstants {
+                // About the proximal joint: I + m|c|² + (distal mass)·L².
+                diag: [
+                    thigh.inertia + m1 * norm2(thigh.com) + (m2 + m3) * l1 * l1,
+                    shank.inertia + m2 * norm2(shank.com) + m3 * l2 * l2,
+                    f.inertia + m3 * norm2(f.com),
+                ],
+                thigh_moment: -m1 * thigh.com[1] + (m2 + m3) * l1,
+                shank_moment: -m2 * shank.com[1] + m3 * l2,
+                across_moments,
+                off_axis: across_moments != [0.0; 2],
+                foot_moment: [m3 * f.com[0], m3 * f.com[1]],
+                thigh_length: l1,
+                shank_length: l2,
+                contact_points,
+            }
         };
         let mut passive = PassiveConstants {
             low_slope: [0.0; NJ],
@@ -156,9 +205,19 @@ impl BodyModel {
             passive.stop_upper[j] = p.theta_max + params.stops.margin;
         }
         let t = &s.trunk;
+        let legs = s.thigh.mass + s.shank.mass + foot.mass;
+        let exo = &params.exo;
+        // The pelvis frame's part only translates: its mass adds to the sliders' and its
+        // centre of mass to the body's (`pelvis_moment`); its inertia never acts.
+        let total_mass = if exo.legs_are_massless() && exo.pelvis.mass == 0.0 {
+            t.mass + 2.0 * legs
+        } else {
+            t.mass + exo.pelvis.mass + 2.0 * (legs + exo.thigh.mass + exo.shank.mass + exo.foot.mass)
+        };
         Ok(BodyModel {
             passive,
-            total_mass: t.mass + 2.0 * (m1 + m2 + m3),
+            total_mass,
+            pelvis_moment: [exo.pelvis.mass * exo.pelvis.com_x, exo.pelvis.mass * exo.pelvis.com_y],
             trunk_inertia_hip: t.inertia + t.mass * t.com_y * t.com_y,
             trunk_moment: t.mass * t.com_y,
             leg,

@@ -12,6 +12,8 @@ use std::borrow::Cow;
 
 use serde::{Deserialize, Serialize};
 
+pub use crate::exo::ExoParams;
+
 /// A parameter that cannot be used, named by its FMU variable name (e.g. `thigh.mass`).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("{name} = {value}: {reason}")]
@@ -410,6 +412,9 @@ pub struct BodyParams {
     pub ground: GroundParams,
     /// Gravitational acceleration, pointing down −y (m/s²).
     pub gravity: f64,
+    /// The exoskeleton's own mass per segment; the default is massless.
+    #[serde(default)]
+    pub exo: ExoParams,
 }
 
 impl Default for BodyParams {
@@ -425,6 +430,7 @@ impl Default for BodyParams {
             ground_height: 0.0,
             ground: GroundParams::default(),
             gravity: 9.81,
+            exo: ExoParams::default(),
         }
     }
 }
@@ -550,6 +556,7 @@ impl BodyParams {
         check("ground.patch_x1", g.patch_x1, g.patch_x1 >= g.patch_x0, "must be finite and >= ground.patch_x0")?;
         non_negative("ground.patch_friction", g.patch_friction)?;
         finite("gravity", self.gravity)?;
+        self.exo.validate(&self.segments)?;
         Ok(())
     }
 }
