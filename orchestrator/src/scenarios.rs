@@ -99,6 +99,8 @@ pub struct ScenarioOptions {
     pub params: Option<PathBuf>,
     pub step: Option<f64>,
     pub stop_time: Option<f64>,
+    /// Who walks (or swings), in which exoskeleton.
+    pub subject: Option<crate::subject::Subject>,
 }
 
 /// What a scenario run produced.
@@ -138,6 +140,9 @@ pub fn run(kind: ScenarioKind, options: &ScenarioOptions) -> Result<ScenarioRepo
     }
     if let Some(stop) = options.stop_time {
         description.stop_time = stop;
+    }
+    if let Some(subject) = &options.subject {
+        subject.apply(&mut description)?;
     }
     let mut system = load_and_resolve(&description)?;
     // The passive scenarios leave the torque inputs unconnected on purpose.

@@ -106,6 +106,20 @@ impl Subject {
         })
     }
 
+    /// Sets this subject's body parameters on `description`'s body: the walking system's
+    /// `[walking] body`, else the instance named `body`.
+    pub fn apply(&self, description: &mut crate::system::SystemDescription) -> Result<(), Error> {
+        let name = description.walking.as_ref().map_or_else(|| "body".to_owned(), |w| w.body.clone());
+        let body = description.fmu.get_mut(&name).ok_or_else(|| Error::Subject {
+            path: PathBuf::from(&self.source),
+            message: format!("the system has no body instance {name:?} to apply the subject to"),
+        })?;
+        for (key, value) in self.body_values() {
+            body.parameters.insert(key, value);
+        }
+        Ok(())
+    }
+
     /// The body parameters as system-file values.
     pub fn body_values(&self) -> impl Iterator<Item = (String, toml::Value)> + '_ {
         self.body.iter().map(|(k, &v)| (k.clone(), toml::Value::Float(v)))
@@ -171,6 +185,19 @@ mod tests {
         assert_eq!(subject.body["exo.pelvis.mass"], 3.0);
         assert_eq!(subject.body["exo.thigh.mass"], 3.5, "the file's [body] wins over the preset");
         assert!(parse("").expect("empty").body.is_empty());
+    }
+
+    #[test]
+    fn a_subject_is_applied_to_the_walking_body() {
+        let subject = parse("mass = 60\nexoskeleton = \"ekso\"\n").expect("valid");
+        let mut description = crate::system::SystemDescription::default_walking(Path::new("unused"));
+        subject.apply(&mut description).expect("applied");
+        let body = &description.fmu["body"].parameters;
+        assert_eq!(body["subject.mass"].as_float(), Some(60.0));
+        assert_eq!(body["exo.foot.mass"].as_float(), Some(1.0));
+        assert!(!description.fmu["controller"].parameters.contains_key("subject.mass"));
+        description.walking.as_mut().expect("walking").body = "nobody".into();
+        assert!(subject.apply(&mut description).expect_err("no such body").to_string().contains("\"nobody\""));
     }
 
     #[test]

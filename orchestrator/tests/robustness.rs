@@ -43,7 +43,7 @@ fn a_short_scan_through_the_fmus_matches_the_cores_and_scores_a_fall() {
         let stdout = String::from_utf8_lossy(&output.stdout);
         assert!(output.status.success(), "{stdout}\n{}", String::from_utf8_lossy(&output.stderr));
         assert!(stdout.contains("push-forward") && stdout.contains("payload"), "{stdout}");
-        for file in ["robustness.json", "survival_map.png", "case_push-forward_150.csv", "case_push-forward_150_stick_figures.png"] {
+        for file in ["robustness.json", "survival_map.png", "case_push-forward_150_at_25.csv", "case_push-forward_150_at_25_stick_figures.png"] {
             assert!(out.join(file).is_file(), "{file} missing in {}", out.display());
         }
     }
@@ -100,7 +100,7 @@ fn a_short_robust_optimisation_through_the_fmus() {
         let run_dir = dir.path().join(name);
         let output = common::cli(&[
             "optimize", "--quiet", "--fitness", "effort", "--optimizer", "cmaes", "--evaluations", "8", "--population", "4",
-            "--init", text(&gait()), "--sigma0", "0.02", "--stop-time", "6", "--seed", "3", "--threads", threads,
+            "--init", text(&gait()), "--sigma0", "0.02", "--stop-time", "8.5", "--seed", "3", "--threads", threads,
             "--fmu-dir", text(&fmu_dir), "--robust", text(&battery), "--run-dir", text(&run_dir),
         ]);
         assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));

@@ -95,6 +95,14 @@ fn initial_position(objective: &crate::walking::objective::WalkingObjective, pat
     let object = json.as_object().ok_or_else(|| bad("expected a JSON object {\"<parameter name>\": <number>, ...}".into()))?;
     let bounds = objective.bounds();
     let closed_loop = |name: &str| crate::walking::objective::CLOSED_LOOP_PARAMETERS.iter().position(|(n, _)| *n == name);
+    // A closed-loop gait started open loop would silently lose its feedback.
+    let names = objective.parameter_names();
+    for (name, _) in crate::walking::objective::CLOSED_LOOP_PARAMETERS.iter().filter(|(n, _)| n.ends_with(".gain")) {
+        let gain = object.get(*name).and_then(serde_json::Value::as_f64).unwrap_or(0.0);
+        if gain != 0.0 && !names.iter().any(|n| n == name) {
+            return Err(bad(format!("{name} = {gain}: a closed-loop gait; add --closed-loop to optimise its feedback")));
+        }
+    }
     let mut position: Vec<f64> = objective
         .parameter_names()
         .iter()
@@ -115,12 +123,14 @@ fn initial_position(objective: &crate::walking::objective::WalkingObjective, pat
         .collect::<Result<_, Error>>()?;
     let missing: Vec<usize> = (0..position.len()).filter(|&i| position[i].is_nan()).collect();
     if !missing.is_empty() {
-        let names = objective.parameter_names();
-        for &i in &missing {
-            position[i] = 0.0;
+        // Measured with both gains zero, where the phases do not act: the open-loop gait's run.
+        let mut open_loop = position.clone();
+        for (i, name) in names.iter().enumerate() {
+            if missing.contains(&i) || closed_loop(name).is_some_and(|k| k % 2 == 0) {
+                open_loop[i] = 0.0;
+            }
         }
-        // With both gains zero the phases do not act: the run is the open-loop gait's.
-        let (reset_phase, adapt_phase) = crate::walking::objective::feedback_phases(objective, &position)?;
+        let (reset_phase, adapt_phase) = crate::walking::objective::feedback_phases(objective, &open_loop)?;
         for &i in &missing {
             position[i] = match closed_loop(&names[i]) {
                 Some(1) => reset_phase,
@@ -208,6 +218,10 @@ pub struct OptimizeArgs {
     /// from the gait file start with zero gains (the gait itself) at the phases its own run shows.
     #[arg(long)]
     pub closed_loop: bool,
+    /// Who walks, in which exoskeleton: a subject file (height, mass, exoskeleton preset, body
+    /// values), recorded in the run's config.json [default: 1.80 m, 75 kg, no exoskeleton mass].
+    #[arg(long)]
+    pub subject: Option<PathBuf>,
     /// No progress bar (e.g. in logs).
     #[arg(long)]
     pub quiet: bool,
@@ -458,6 +472,12 @@ pub fn run(args: OptimizeArgs) -> Result<RunEnd, Error> {
             let config = dir.read_config().map_err(pso_error)?;
             args.optimizer.check_resume(&config.optimizer, path)?;
             args.request.refuse_on_resume(path)?;
+            if args.subject.is_some() {
+                return Err(Error::Usage(format!(
+                    "--subject cannot change a resumed run: {} continues with the subject it started with",
+                    path.display()
+                )));
+            }
             if args.closed_loop {
                 return Err(Error::Usage(format!(
                     "--closed-loop cannot change a resumed run: {} continues with the parameters it started with",
@@ -492,6 +512,7 @@ pub fn run(args: OptimizeArgs) -> Result<RunEnd, Error> {
                     None => None,
                 },
                 closed_loop: args.closed_loop,
+                subject: args.subject.as_deref().map(crate::subject::Subject::from_file).transpose()?,
             };
             // The objective first: bad settings leave no empty run directory behind.
             let objective = WalkingObjective::new(settings)?;

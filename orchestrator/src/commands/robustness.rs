@@ -40,6 +40,10 @@ pub struct RobustnessArgs {
     /// Directory with body.fmu and controller.fmu (default: <workspace>/target/fmu).
     #[arg(long)]
     pub fmu_dir: Option<PathBuf>,
+    /// Who walks, in which exoskeleton: a subject file (height, mass, exoskeleton preset, body
+    /// values; see orchestrator/src/subject.rs) [default: 1.80 m, 75 kg, no exoskeleton mass].
+    #[arg(long)]
+    pub subject: Option<PathBuf>,
     /// Communication step (s).
     #[arg(long, default_value_t = 1e-3)]
     pub step: f64,
@@ -95,6 +99,7 @@ pub fn run(args: RobustnessArgs) -> Result<(), Error> {
         grf_limit: None,
         robust: None,
         closed_loop: false,
+        subject: args.subject.as_deref().map(crate::subject::Subject::from_file).transpose()?,
     };
     let mut system = objective.system()?;
     super::print_warnings(&system);

@@ -34,6 +34,10 @@ pub struct ScenarioArgs {
     /// Stop time (s).
     #[arg(long)]
     pub stop_time: Option<f64>,
+    /// Who walks (or swings), in which exoskeleton: a subject file (height, mass, exoskeleton
+    /// preset, body values) [default: 1.80 m, 75 kg, no exoskeleton mass].
+    #[arg(long)]
+    pub subject: Option<PathBuf>,
 }
 
 /// Runs the scenario, prints what it found (and for the walk the gait analysis and the re-runs
@@ -50,6 +54,7 @@ pub fn run(args: ScenarioArgs) -> Result<(), Error> {
         params: args.params,
         step: args.step,
         stop_time: args.stop_time,
+        subject: args.subject.as_deref().map(crate::subject::Subject::from_file).transpose()?,
     };
     let report = scenarios::run(args.scenario, &options)?;
     for warning in &report.warnings {

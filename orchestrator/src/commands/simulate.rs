@@ -43,6 +43,10 @@ pub struct SimulateArgs {
     /// Requested speed (m/s) of the effort and speed-target fitness functions (default 1.33).
     #[arg(long)]
     pub speed: Option<f64>,
+    /// Who walks, in which exoskeleton: a subject file (height, mass, exoskeleton preset, body
+    /// values) applied to the system's body [default: the body's own values].
+    #[arg(long)]
+    pub subject: Option<PathBuf>,
 }
 
 /// Runs the system, writes its CSV and prints the run's summary (and the walking score).
@@ -68,6 +72,9 @@ pub fn run(args: SimulateArgs) -> Result<(), Error> {
             Some(walking) => walking.speed = Some(speed),
             None => return Err(Error::Usage("--speed needs a walking system (a [walking] table)".into())),
         }
+    }
+    if let Some(path) = &args.subject {
+        crate::subject::Subject::from_file(path)?.apply(&mut description)?;
     }
     let mut system = load_and_resolve(&description)?;
     print_warnings(&system);

@@ -228,7 +228,7 @@ pub fn scan(settings: &ScanSettings, battery: &Battery) -> Result<RobustnessRepo
         .ok_or_else(|| Error::Usage("a robustness scan needs a walking system (a [walking] table)".into()))?;
     let targets = DisturbanceTargets::new(&settings.system, roles.body, roles.controller);
     for d in &disturbed {
-        targets.check(d, settings.system.stop_time).map_err(|e| Error::Usage(e.to_string()))?;
+        targets.check(d, settings.system.start_time, settings.system.stop_time).map_err(|e| Error::Usage(e.to_string()))?;
     }
     let runs: Vec<Option<Disturbance>> = std::iter::once(None).chain(disturbed.iter().copied().map(Some)).collect();
     let positions: Vec<Vec<f64>> = (0..runs.len()).map(|i| vec![i as f64]).collect();
@@ -316,12 +316,17 @@ impl RobustnessReport {
 /// Runs one disturbed case with a recorder and writes its CSV, stick figures (on the terrain)
 /// and joint angles into `dir`.
 pub fn plot_case(settings: &ScanSettings, disturbance: &Disturbance, dir: &Path) -> Result<DisturbedOutcome, Error> {
+    let roles = settings.system.walking.ok_or_else(|| Error::Usage("--plot-case needs a walking system".into()))?;
+    DisturbanceTargets::new(&settings.system, roles.body, roles.controller)
+        .check(disturbance, settings.system.start_time, settings.system.stop_time)
+        .map_err(|e| Error::Usage(e.to_string()))?;
     std::fs::create_dir_all(dir).map_err(|e| Error::io(format!("creating {}", dir.display()), e))?;
     let mut evaluator = evaluator(&settings.system, settings.in_process)?;
     let system = &settings.system;
     let mut recorder = crate::master::record::Recorder::new(system, &system.record);
     let outcome = evaluator.run_disturbed(&[], disturbance, &mut recorder)?;
-    let stem = format!("case_{}_{}", disturbance.kind, disturbance.magnitude).replace('.', "_");
+    let phase = disturbance.phase.map_or_else(String::new, |p| format!("_at_{:.0}", 100.0 * p));
+    let stem = format!("case_{}_{}{phase}", disturbance.kind, disturbance.magnitude).replace('.', "_");
     let csv = dir.join(format!("{stem}.csv"));
     recorder.write_csv(&csv).map_err(|e| Error::io(format!("writing {}", csv.display()), e))?;
     let title = format!("{}: {}", disturbance.label(), if outcome.survived { "survived" } else { "not survived" });

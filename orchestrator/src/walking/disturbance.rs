@@ -15,7 +15,7 @@
 //! [`FORWARD_AFTER`] m beyond where it was when the push ended, or beyond the end of the terrain
 //! feature (a walker that never reaches a step has not survived it).
 
-use std::f64::consts::TAU;
+use std::f64::consts::{PI, TAU};
 
 use serde::{Deserialize, Serialize};
 
@@ -34,6 +34,11 @@ pub const PUSH_DURATION: f64 = 0.1;
 pub const PUSH_AFTER: f64 = 4.0;
 /// How far the pelvis must go on after the disturbance (m) for the run to count as survived.
 pub const FORWARD_AFTER: f64 = 1.0;
+/// The longest stride a push may wait for its phase (s): the CPG's lowest frequency, 0.5 Hz.
+pub const LONGEST_STRIDE: f64 = 2.0;
+/// The shortest run a push can be judged in (s): the wait, a stride, the push, and two seconds
+/// to walk on (a metre at 0.5 m/s).
+pub const PUSH_RUN_TIME: f64 = PUSH_AFTER + LONGEST_STRIDE + PUSH_DURATION + 2.0;
 
 /// The kinds of the standard battery.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize, clap::ValueEnum)]
@@ -179,7 +184,9 @@ impl Disturbance {
         };
         let max = self.kind.max_magnitude();
         if !(self.magnitude.is_finite() && self.magnitude >= 0.0 && self.magnitude <= max) {
-            return Err(error(format!("the magnitude must lie in [0, {max:.3}] {}", self.kind.unit())));
+            // Rounded down, so that the bound printed is accepted.
+            let shown = (max * 1000.0).floor() / 1000.0;
+            return Err(error(format!("the magnitude must lie in [0, {shown}] {}", self.kind.unit())));
         }
         match (self.kind.is_push(), self.phase) {
             (true, None) => Err(error("a push needs a phase (a fraction of the stride in [0, 1))".into())),
@@ -279,6 +286,8 @@ pub struct DisturbanceTargets {
     /// The body's trunk mass (kg): the system's value, else the FMU's start value, else the
     /// core's default.
     trunk_mass: Option<f64>,
+    /// The body's thigh length (m), found as the trunk mass: the highest step it can clear.
+    thigh_length: Option<f64>,
 }
 
 impl DisturbanceTargets {
@@ -297,15 +306,19 @@ impl DisturbanceTargets {
             .filter(|v| v.name.starts_with("ground.") || v.name == "trunk.mass")
             .map(|v| (v.name.clone(), v.value_reference))
             .collect();
-        let trunk_mass = interface.variable("trunk.mass").and_then(|v| {
-            let set = fmu.start_values.iter().find_map(|s| match s.value {
-                Value::Real(m) if s.value_reference == v.value_reference => Some(m),
-                _ => None,
-            });
-            // The in-process cores declare no start values: theirs is the core's default.
-            set.or_else(|| v.start.as_deref().and_then(|s| s.trim().parse().ok()))
-                .or(Some(fmu_body::BodyParams::default().segments.trunk.mass))
-        });
+        let defaults = fmu_body::BodyParams::default().segments;
+        let value = |name: &str, default: f64| {
+            interface.variable(name).and_then(|v| {
+                let set = fmu.start_values.iter().find_map(|s| match s.value {
+                    Value::Real(m) if s.value_reference == v.value_reference => Some(m),
+                    _ => None,
+                });
+                // The in-process cores declare no start values: theirs is the core's default.
+                set.or_else(|| v.start.as_deref().and_then(|s| s.trim().parse().ok())).or(Some(default))
+            })
+        };
+        let trunk_mass = value("trunk.mass", defaults.trunk.mass);
+        let thigh_length = value("thigh.length", defaults.thigh.length);
         DisturbanceTargets {
             body,
             controller,
@@ -315,22 +328,33 @@ impl DisturbanceTargets {
             pelvis_x: reference("pelvis.x"),
             parameters,
             trunk_mass,
+            thigh_length,
         }
     }
 
-    /// [`DisturbanceTargets::body_start_values`], also refusing a push that runs of
-    /// `stop_time` seconds would end before (it waits [`PUSH_AFTER`] s).
-    pub fn check(&self, disturbance: &Disturbance, stop_time: f64) -> Result<(), DisturbanceError> {
+    /// [`DisturbanceTargets::body_start_values`], also refusing a step the body's leg cannot
+    /// clear (the body refuses it too, but only when a run starts) and a push that runs from
+    /// `start_time` to `stop_time` would end before or too soon after.
+    pub fn check(&self, disturbance: &Disturbance, start_time: f64, stop_time: f64) -> Result<(), DisturbanceError> {
         self.body_start_values(disturbance)?;
-        let needed = PUSH_AFTER + PUSH_DURATION + FORWARD_AFTER;
-        if disturbance.kind.is_push() && stop_time < needed {
-            return Err(DisturbanceError {
-                kind: disturbance.kind,
-                magnitude: disturbance.magnitude,
-                message: format!(
-                    "a push waits {PUSH_AFTER} s for the steady gait: runs of {stop_time} s end before it and the walk after it (at least {needed} s)"
-                ),
-            });
+        let error = |message: String| DisturbanceError {
+            kind: disturbance.kind,
+            magnitude: disturbance.magnitude,
+            message,
+        };
+        if let (DisturbanceKind::StepUp | DisturbanceKind::StepDown, Some(limit)) = (disturbance.kind, self.thigh_length) {
+            if disturbance.magnitude / 100.0 > limit {
+                return Err(error(format!(
+                    "a step beyond ±{:.1} cm (thigh.length), the most a leg of this body can clear",
+                    100.0 * limit
+                )));
+            }
+        }
+        if disturbance.kind.is_push() && stop_time - start_time < PUSH_RUN_TIME {
+            return Err(error(format!(
+                "a push waits {PUSH_AFTER} s for the steady gait and up to a stride ({LONGEST_STRIDE} s at the CPG's lowest 0.5 Hz) for its phase, lasts {PUSH_DURATION} s and needs time to walk on: runs of {} s are too short (at least {PUSH_RUN_TIME} s)",
+                stop_time - start_time
+            )));
         }
         Ok(())
     }
@@ -410,14 +434,13 @@ pub struct PushObserver {
 }
 
 impl PushObserver {
-    /// Whether the phase passed the target between two readings (wrapping at 2π).
+    /// Whether the phase passed the target between two readings. The step is taken as the
+    /// signed difference nearest zero: forward across the wrap at 2π, and backward when a
+    /// closed-loop CPG's heel-strike reset pulls the phase back (which passes no target).
     fn crossed(&self, previous: f64, now: f64) -> bool {
-        if now >= previous {
-            previous < self.target && self.target <= now
-        } else {
-            // Wrapped past 2π: the target lies in (previous, 2π) or [0, now].
-            self.target > previous || self.target <= now
-        }
+        let step = (now - previous + PI).rem_euclid(TAU) - PI;
+        let ahead = (self.target - previous).rem_euclid(TAU);
+        step > 0.0 && ahead > 0.0 && ahead <= step
     }
 }
 
@@ -474,7 +497,7 @@ mod tests {
             (d(DisturbanceKind::PushForward, 10.0, None), "needs a phase"),
             (d(DisturbanceKind::PushForward, 10.0, Some(1.0)), "[0, 1)"),
             (d(DisturbanceKind::StepUp, 10.0, Some(0.5)), "only a push"),
-            (d(DisturbanceKind::SlopeUp, 25.0, None), "[0, 20.054]"),
+            (d(DisturbanceKind::SlopeUp, 25.0, None), "[0, 20.053]"),
             (d(DisturbanceKind::Payload, f64::NAN, None), "magnitude"),
             (d(DisturbanceKind::Friction, -0.1, None), "magnitude"),
         ] {
@@ -541,5 +564,12 @@ mod tests {
         assert!(!zero.crossed(0.1, 0.2));
         let late = observer(0.99);
         assert!(late.crossed(6.2, 0.1));
+        // A reset that pulls the phase back passes no target, whichever.
+        for fraction in [0.0, 0.25, 0.5, 0.75] {
+            assert!(!observer(fraction).crossed(0.97, 0.83), "{fraction}");
+            assert!(!observer(fraction).crossed(0.1, 6.2), "{fraction}: back across the wrap");
+        }
+        // A reset that jumps forward over the target passes it.
+        assert!(o.crossed(1.2, 1.8));
     }
 }

@@ -61,6 +61,10 @@ pub struct ObjectiveSettings {
     /// ([`CLOSED_LOOP_PARAMETERS`], after the others). Absent from older run directories.
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub closed_loop: bool,
+    /// `--subject`: who walks, in which exoskeleton (the body parameters it sets); `None`: the
+    /// default subject, no exoskeleton mass. Absent from older run directories.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub subject: Option<crate::subject::Subject>,
 }
 
 /// The closed-loop CPG's parameters that `--closed-loop` optimises (docs/closed-loop-cpg.md),
@@ -103,6 +107,15 @@ impl ObjectiveSettings {
             walking.fitness = self.fitness;
             walking.speed = self.speed;
             walking.grf_limit = self.grf_limit;
+        }
+        if let Some(subject) = &self.subject {
+            subject.apply(&mut description)?;
+        }
+        if let (true, Some((lo, hi)), Some(controller)) = (self.closed_loop, self.frequency_bounds, description.fmu.get_mut("controller")) {
+            // With a gain set the controller keeps cpg.frequency within the adaptation's range:
+            // that range is the optimiser's, so that no candidate is refused for it.
+            controller.parameters.insert("cpg.adapt.frequency_min".into(), toml::Value::Float(lo));
+            controller.parameters.insert("cpg.adapt.frequency_max".into(), toml::Value::Float(hi));
         }
         Ok(if self.in_process {
             resolve(&description, monolithic::walking_interfaces())?
@@ -155,7 +168,7 @@ impl WalkingObjective {
             let roles = system.walking.ok_or_else(|| Error::Usage("a robust objective needs a walking system".into()))?;
             let targets = crate::walking::disturbance::DisturbanceTargets::new(&system, roles.body, roles.controller);
             for case in &robust.cases {
-                targets.check(case, system.stop_time).map_err(|e| Error::Usage(format!("robust case: {e}")))?;
+                targets.check(case, system.start_time, system.stop_time).map_err(|e| Error::Usage(format!("robust case: {e}")))?;
             }
         }
         // Fail now, on the calling thread, rather than in every worker.
@@ -258,13 +271,23 @@ impl optim::Objective for WalkingObjective {
 
 /// The phases (rad, in [0, 2π)) at which the walk of `position` puts its left and right heel
 /// strikes (the circular mean of each leg's CPG phase when its load first reaches the
-/// controller's 50 N threshold after the start-up) and at which a leg's load share peaks (the
-/// phase of the fundamental of F_L = (g_L − g_R)/(2·max(g_L + g_R, 50 N)) over φ_L): where a
+/// controller's threshold N_th after the start-up) and at which a leg's load share peaks (the
+/// phase of the fundamental of F_L = (g_L − g_R)/(2·max(g_L + g_R, N_th)) over φ_L): where a
 /// closed-loop CPG's reset and adaptation phases keep that gait as it is. A run without strikes
 /// gives the controller's defaults (0 and 0.6π).
 pub fn feedback_phases(objective: &WalkingObjective, position: &[f64]) -> Result<(f64, f64), Error> {
-    const THRESHOLD: f64 = 50.0;
     let system = objective.system();
+    // The controller's own threshold where the system sets it, else its default (50 N).
+    let threshold = system
+        .fmu_index("controller")
+        .and_then(|c| {
+            let v = system.fmus[c].interface.variable("cpg.load_threshold")?;
+            system.fmus[c].start_values.iter().find_map(|s| match s.value {
+                crate::master::slave::Value::Real(x) if s.value_reference == v.value_reference => Some(x),
+                _ => None,
+            })
+        })
+        .unwrap_or(50.0);
     let mut recorder = crate::master::record::Recorder::new(system, &system.record);
     objective.evaluator()?.run_with(position, &mut recorder)?;
     let series = |name: &str| {
@@ -279,12 +302,12 @@ pub fn feedback_phases(objective: &WalkingObjective, position: &[f64]) -> Result
             continue;
         }
         for (load, phase) in [(&load_l, &phase_l), (&load_r, &phase_r)] {
-            if load[k - 1] < THRESHOLD && load[k] >= THRESHOLD {
+            if load[k - 1] < threshold && load[k] >= threshold {
                 strikes = (strikes.0 + phase[k].sin(), strikes.1 + phase[k].cos(), strikes.2 + 1);
             }
         }
         let (g_l, g_r) = (load_l[k].max(0.0), load_r[k].max(0.0));
-        let f = (g_l - g_r) / (2.0 * (g_l + g_r).max(THRESHOLD));
+        let f = (g_l - g_r) / (2.0 * (g_l + g_r).max(threshold));
         share = (share.0 + f * phase_l[k].sin(), share.1 + f * phase_l[k].cos());
     }
     let wrap = |angle: f64| angle.rem_euclid(std::f64::consts::TAU);
@@ -310,9 +333,13 @@ fn robust_score(
 ) -> optim::Evaluation {
     use crate::robustness::battery::Combine;
     let (mut worst, mut sum, mut survived, mut ran) = (nominal.fitness, nominal.fitness, 0usize, 0usize);
-    // Both take the least of the scores, which cannot beat the incumbent if the nominal's does not.
-    let at_most_nominal = robust.combine != Combine::Mean;
-    if !(at_most_nominal && !(nominal.fitness > incumbent)) {
+    // `survive` and `worst` take the least of the scores, which cannot beat the incumbent if the
+    // nominal's does not: the swarm moves the same without the cases. CMA-ES, though, ranks a
+    // whole generation by these scores, where a case not survived is 10⁶ worse than the nominal
+    // score: skipping them would rank most samples by their nominal run. So every case runs for
+    // every candidate.
+    let _ = incumbent;
+    {
         for case in &robust.cases {
             let fitness = match worker.run_disturbed(x, case, &mut crate::master::NoObserver) {
                 Ok(d) => {
@@ -332,9 +359,6 @@ fn robust_score(
                 worst = fitness;
             }
             sum += fitness;
-            if at_most_nominal && !(worst > incumbent) {
-                break;
-            }
         }
     }
     nominal.fitness = match robust.combine {
@@ -415,6 +439,7 @@ mod tests {
             grf_limit: None,
             robust: None,
             closed_loop: false,
+            subject: None,
         }
     }
 

@@ -729,15 +729,13 @@ impl Fitness {
     }
 
     /// The fitness of a disturbed run the walker did not survive, `shortfall` metres short of
-    /// its finish line (a fall, or no progress past the disturbance): as a fall for the effort
-    /// fitness, less a metre's worth per metre short, so that an optimiser is not rewarded for
-    /// a gait that never reaches the step (and still sees which candidate got closer); the
-    /// report's fitness functions score by their metrics alone, as every run.
+    /// its finish line (a fall, or no progress past the disturbance), for every fitness: the
+    /// effort fitness's fall, −(10⁶ + time left), less one per metre short. Below any run that
+    /// survives for every fitness function (the report's stay far above −10⁶), so that an
+    /// optimiser is not rewarded for a gait that never reaches the step, and it still sees which
+    /// candidate lasted longer and got closer.
     pub fn score_not_survived(&self, metrics: &RunMetrics, shortfall: f64) -> f64 {
-        match self.kind {
-            FitnessKind::Effort => self.score_run(metrics, false) - shortfall.max(0.0),
-            _ => self.score_run(metrics, false),
-        }
+        -(FALL_COST + (self.max_time - metrics.time).max(0.0) + shortfall.max(0.0))
     }
 
     /// The fitness of a run that `completed` (reached the stop time with no stop rule) or not;
@@ -904,8 +902,8 @@ mod tests {
         assert!((f.score(&late_fall) - f.score(&early_fall) - 7.99).abs() < 1e-6);
     }
 
-    /// A disturbed run not survived scores as a fall for the effort, less its shortfall; the
-    /// report's fitness functions score it by its metrics, as any run.
+    /// A disturbed run not survived scores as the effort's fall, less its shortfall, for every
+    /// fitness.
     #[test]
     fn a_disturbance_not_survived_scores_as_a_fall_less_its_shortfall() {
         let effort = Fitness::new(FitnessKind::Effort);
@@ -914,7 +912,8 @@ mod tests {
         assert_eq!(effort.score_not_survived(&stuck, -1.0), -FALL_COST, "no reward for passing it");
         assert!(effort.score_not_survived(&stuck, 0.5) > effort.score_not_survived(&stuck, 1.5));
         let eq10 = Fitness::new(FitnessKind::Eq10);
-        assert_eq!(eq10.score_not_survived(&stuck, 2.5), eq10.score(&stuck));
+        assert_eq!(eq10.score_not_survived(&stuck, 2.5), -(FALL_COST + 2.5), "for every fitness");
+        assert!(eq10.score_not_survived(&stuck, 0.0) < eq10.score(&stuck));
     }
 
     /// A stop rule that fires at the very last sample ends a run of the full time: that run
