@@ -312,7 +312,10 @@ impl<M: FmuModel> Layout<M> {
                 }
             };
             layout.reals[vr].get_run = get_run;
-            layout.reals[vr].set_run = set_run;
+            // A variable with a set hook is read in blocks but written value by value, so
+            // that its hook runs (a run ending before it is 0 + 1 long, ending at the one before).
+            let hooked = layout.reals[vr].variable.on_set.is_some();
+            layout.reals[vr].set_run = if hooked { 0 } else { set_run };
         }
         layout
     }
@@ -877,6 +880,9 @@ impl<M: FmuModel> Instance<M> {
             // Every `vr` was found in the table by the loop above.
             if let Some(slot) = reals.get(vr as usize) {
                 *slot.place.get_mut(model) = value;
+                if let Some(hook) = &slot.variable.on_set {
+                    hook(model);
+                }
             }
         }
         self.layer.outputs_stale = true;
@@ -930,6 +936,9 @@ impl<M: FmuModel> Instance<M> {
             // Every `vr` was found in the table by the loop above.
             if let Some(slot) = self.layout.integers.get(vr.wrapping_sub(base) as usize) {
                 *slot.place.get_mut(&mut self.model) = value;
+                if let Some(hook) = &slot.variable.on_set {
+                    hook(&mut self.model);
+                }
             }
         }
         self.layer.outputs_stale = true;
@@ -953,6 +962,9 @@ impl<M: FmuModel> Instance<M> {
             // Every `vr` was found in the table by the loop above.
             if let Some(slot) = self.layout.booleans.get(vr.wrapping_sub(base) as usize) {
                 *slot.place.get_mut(&mut self.model) = truth(value);
+                if let Some(hook) = &slot.variable.on_set {
+                    hook(&mut self.model);
+                }
             }
         }
         self.layer.outputs_stale = true;

@@ -118,6 +118,9 @@ fn set_by_name<M: FmuModel>(model: &mut M, name: &str, value: f64) -> Result<(),
         }
         Accessor::Boolean(field) => *field.get_mut(model) = value != 0.0,
     }
+    if let Some(hook) = &variable.on_set {
+        hook(model);
+    }
     Ok(())
 }
 

@@ -178,6 +178,10 @@ pub struct Variable<M> {
     /// (written as `dependencies` in `<ModelStructure>`; false gives `dependencies=""`).
     pub direct_feedthrough: bool,
     pub accessor: Accessor<M>,
+    /// Called by the layer right after it wrote a value to this variable (`fmi2Set*`,
+    /// `fmi3Set*`, the native runner's set; not on a restored FMU state): lets a model note
+    /// that a user gave the value, which a plain read of the field cannot tell from a default.
+    pub on_set: Option<Box<dyn Fn(&mut M) + Send + Sync>>,
 }
 
 impl<M> Variable<M> {
@@ -193,6 +197,7 @@ impl<M> Variable<M> {
             max: None,
             direct_feedthrough: false,
             accessor,
+            on_set: None,
         }
     }
 
@@ -261,6 +266,13 @@ impl<M> Variable<M> {
 
     pub fn initial(mut self, initial: Initial) -> Self {
         self.initial = Some(initial);
+        self
+    }
+
+    /// Run `hook` on the model after every write of this variable by the layer (see
+    /// [`Variable::on_set`]); such a variable is written value by value, never in a block.
+    pub fn on_set(mut self, hook: impl Fn(&mut M) + Send + Sync + 'static) -> Self {
+        self.on_set = Some(Box::new(hook));
         self
     }
 

@@ -18,6 +18,7 @@
 use std::sync::OnceLock;
 
 use fmi_export::{field, Causality, DefaultExperiment, Field, FmuModel, ModelError, Variability, Variable};
+use fmu_body::subject::{Explicit, Subject, DERIVED_NAMES, HEIGHT_RANGE, MASS_RANGE};
 use fmu_body::{
     dof, scenario, Body, BodyModel, BodyParams, Method, OutputGroup, Outputs, JOINT_NAMES, NJ, NQ,
 };
@@ -42,6 +43,11 @@ pub struct BodyFmu {
     /// `push.x`, `push.y`: external force at the trunk's centre of mass (N), world frame.
     pub push: [f64; 2],
     pub outputs: Outputs,
+    /// `subject.height`, `subject.mass`: the segment values and passive moments not given
+    /// explicitly are derived from them ([`fmu_body::subject`]).
+    pub subject: Subject,
+    /// Which of the derived values were set explicitly (by a set, in any order): those stay.
+    pub explicit: Explicit,
     /// The running body, `None` until `initialize`.
     body: Option<Body>,
     /// Bits of the [`OutputGroup`]s whose outputs are older than the state.
@@ -68,6 +74,9 @@ impl BodyFmu {
                 self.solver_method
             ))
         })?;
+        self.subject
+            .validate()
+            .map_err(|e| ModelError::InvalidParameter(e.to_string()))?;
         let mut params = self.params;
         params.solver.method = method;
         let model =
@@ -740,7 +749,33 @@ fn build_table() -> Table {
     for (name, unit, description, field) in ground {
         parameter(&mut t, name, unit, description, field);
     }
+    // ---- the subject (#22), last so that no earlier value reference moves
+    let subject: [(&str, &str, &str, RealField, (f64, f64)); 2] = [
+        ("subject.height", "m", "body height: every segment length, centre of mass, inertia and contact point not set explicitly follows Winter's proportions of it (1.40-2.10 m)", |m| &mut m.subject.height, HEIGHT_RANGE),
+        ("subject.mass", "kg", "body mass: every segment mass and inertia not set explicitly follows Winter's proportions of it, the passive moments m·g·L (35-150 kg)", |m| &mut m.subject.mass, MASS_RANGE),
+    ];
+    for (name, unit, description, field, (min, max)) in subject {
+        let i = parameter(&mut t, name, unit, description, field);
+        (t[i].min, t[i].max) = (Some(min), Some(max));
+        t[i].on_set = Some(Box::new(|m: &mut BodyFmu| m.derive_from_subject()));
+    }
+    // A derived value written by a user is explicit from then on: it keeps its value
+    // whatever subject is set before or after it.
+    for v in t.iter_mut() {
+        if let Some(k) = DERIVED_NAMES.iter().position(|&n| n == v.name) {
+            v.on_set = Some(Box::new(move |m: &mut BodyFmu| m.explicit.mark(k)));
+        }
+    }
     t
+}
+
+impl BodyFmu {
+    /// Writes the subject's derived values into every segment and passive value that was not
+    /// set explicitly.
+    fn derive_from_subject(&mut self) {
+        let p = &mut self.params;
+        self.explicit.apply(&self.subject, &mut p.segments, &mut p.passive);
+    }
 }
 
 /// Descriptions of `grf_<side>.x` and `.y`: the step mean, and what it is before a step.
@@ -752,7 +787,8 @@ impl FmuModel for BodyFmu {
     /// 2: the body keeps the last step's mean ground force, the outputs the new fields.
     /// 3: the body keeps its push input (`fmu_body::Body::push`).
     /// 4: the parameters carry the ground geometry, the outputs the contact flags.
-    const STATE_LAYOUT: u32 = 4;
+    /// 5: the subject and the set of explicitly given segment values.
+    const STATE_LAYOUT: u32 = 5;
     const MODEL_NAME: &'static str = "body";
     const DESCRIPTION: &'static str =
         "2D human (9 DOF: pelvis sliders, back, hip/knee/ankle x2) wearing a massless exoskeleton, with passive joints, stops and ground contact";
@@ -781,6 +817,8 @@ impl FmuModel for BodyFmu {
             torque: [0.0; NJ],
             push: [0.0; 2],
             outputs: Outputs::default(),
+            subject: Subject::default(),
+            explicit: Explicit::default(),
             body: None,
             derived_stale: ALL_STALE,
         };

@@ -361,7 +361,9 @@ fn ground_geometry_and_contact_flags_match_the_core() {
         "ground.patch_x1",
         "ground.patch_friction",
     ];
-    assert_eq!(names[names.len() - added.len()..], added);
+    // Right after push.y (later additions come after them).
+    let start = names.iter().position(|&n| n == "push.y").unwrap() + 1;
+    assert_eq!(names[start..start + added.len()], added);
     for (i, name) in added.iter().enumerate() {
         assert_eq!(vr(name), vr("push.y") + 1 + i as u32, "{name}");
     }
