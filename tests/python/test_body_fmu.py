@@ -187,3 +187,35 @@ def test_push_input_from_a_csv_moves_the_standing_body_forward(tmp_path, body_fm
     # feet changes too: measured 0.135 m/s).
     gain = faster[np.argmax(t >= 0.2)]
     assert abs(gain - 100.0 * 0.1 / 75.0) < 0.03, f"com.vx gained {gain} m/s"
+
+
+def test_a_subject_set_in_fmpy_swings_as_the_default_one_stretched_in_time(body_fmu, capfd):
+    """`subject.height` and `subject.mass` as FMPy start values: a 2.0 m, 100 kg subject has
+    Winter's proportions of that size (mass.total 100 kg), and its passive swing
+    (trunk fixed, passive moments, stops and contact off) is the default subject's on a time
+    axis stretched by sqrt(2.0 / 1.8), step for step when the steps are stretched too."""
+    free = {"passive.enabled": False, "stops.enabled": False, "contact.stiffness": 0.0}
+    outputs = [f"{j}.angle" for j in JOINTS] + ["mass.total"]
+
+    def run(height, mass, seconds=2.0):
+        stretch = math.sqrt(height / 1.8)
+        step = 1e-3 * stretch
+        values = dict(free, **{"subject.height": height, "subject.mass": mass, "solver.step": step})
+        return simulate_fmu(body_fmu, start_values=values, stop_time=seconds * stretch,
+                            step_size=step, output_interval=step, output=outputs)
+
+    default, tall = run(1.8, 75.0), run(2.0, 100.0)
+    assert tall["mass.total"][0] == pytest.approx(100.0, rel=1e-12)
+    assert default["mass.total"][0] == 75.0
+    n = min(len(default), len(tall))
+    assert n > 1900
+    for joint in JOINTS:
+        error = np.max(np.abs(tall[f"{joint}.angle"][:n] - default[f"{joint}.angle"][:n]))
+        assert error < 1e-6, f"{joint}: {error} rad"  # measured: 4e-14 rad
+    np.testing.assert_allclose(tall["time"][:n], default["time"][:n] * math.sqrt(2.0 / 1.8), rtol=1e-9)
+    # A subject outside the range the proportions hold for does not run; the FMU says why.
+    capfd.readouterr()
+    with pytest.raises(Exception, match="fmi2SetReal"):
+        simulate_fmu(body_fmu, start_values={"subject.height": 2.5}, stop_time=0.01)
+    logged = capfd.readouterr().out
+    assert 'value 2.5 for "subject.height" is outside [1.4, 2.1]' in logged, logged
