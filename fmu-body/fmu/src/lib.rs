@@ -158,6 +158,17 @@ type Table = Vec<Variable<BodyFmu>>;
 /// Where a Real parameter lives in the model.
 type RealField = fn(&mut BodyFmu) -> &mut f64;
 
+/// Exoskeleton part `i`: 0 pelvis frame, 1 thigh, 2 shank, 3 foot.
+fn exo_part(m: &mut BodyFmu, i: usize) -> &mut fmu_body::exo::ExoSegment {
+    let e = &mut m.params.exo;
+    match i {
+        0 => &mut e.pelvis,
+        1 => &mut e.thigh,
+        2 => &mut e.shank,
+        _ => &mut e.foot,
+    }
+}
+
 /// Adds a fixed Real parameter.
 fn parameter(
     table: &mut Table,
@@ -766,6 +777,24 @@ fn build_table() -> Table {
             v.on_set = Some(Box::new(move |m: &mut BodyFmu| m.explicit.mark(k)));
         }
     }
+    // ---- the exoskeleton's own masses (#22), after every earlier variable so that no value
+    // reference moves. Limits beyond min 0 (a centre of mass within a segment length of its
+    // segment) depend on other parameters: the core checks them and initialisation fails
+    // naming the value.
+    let frames = [
+        ("pelvis", "the pelvis frame (hip frame, backpack): it moves with the pelvis sliders and adds to their mass", "forward of the hip centre", "above the hip centre", "no effect: the pelvis frame translates and never rotates (the trunk pitches about the hip on its own)"),
+        ("thigh", "each thigh, merged with the thigh into one rigid body", "across the thigh, the thigh frame's x: forward when it hangs straight", "along the thigh, the thigh frame's y (origin at the hip, y up the segment: negative below the hip)", "about its own centre of mass"),
+        ("shank", "each shank, merged with the shank into one rigid body", "across the shank, the shank frame's x: forward when it hangs straight", "along the shank, the shank frame's y (origin at the knee, y up the segment: negative below the knee)", "about its own centre of mass"),
+        ("foot", "each foot, merged with the foot into one rigid body", "forward of the ankle, the foot frame's x (toward the toes)", "above the ankle, the foot frame's y (up when the foot is flat)", "about its own centre of mass"),
+    ];
+    for (i, (part, mass, com_x, com_y, inertia)) in frames.into_iter().enumerate() {
+        let k = parameter(&mut t, &format!("exo.{part}.mass"), "kg", &format!("exoskeleton mass on {mass}; 0: none"), move |m| &mut exo_part(m, i).mass);
+        t[k].min = Some(0.0);
+        parameter(&mut t, &format!("exo.{part}.com_x"), "m", &format!("centre of mass of that part, {com_x}"), move |m| &mut exo_part(m, i).com_x);
+        parameter(&mut t, &format!("exo.{part}.com_y"), "m", &format!("centre of mass of that part, {com_y}"), move |m| &mut exo_part(m, i).com_y);
+        let k = parameter(&mut t, &format!("exo.{part}.inertia"), "kg.m2", &format!("inertia of that part, {inertia}"), move |m| &mut exo_part(m, i).inertia);
+        t[k].min = Some(0.0);
+    }
     t
 }
 
@@ -788,10 +817,11 @@ impl FmuModel for BodyFmu {
     /// 3: the body keeps its push input (`fmu_body::Body::push`).
     /// 4: the parameters carry the ground geometry, the outputs the contact flags.
     /// 5: the subject and the set of explicitly given segment values.
-    const STATE_LAYOUT: u32 = 5;
+    /// 6: the parameters carry the exoskeleton's masses (`exo.*`).
+    const STATE_LAYOUT: u32 = 6;
     const MODEL_NAME: &'static str = "body";
     const DESCRIPTION: &'static str =
-        "2D human (9 DOF: pelvis sliders, back, hip/knee/ankle x2) wearing a massless exoskeleton, with passive joints, stops and ground contact";
+        "2D human (9 DOF: pelvis sliders, back, hip/knee/ankle x2) wearing an exoskeleton (its segment masses default to 0), with passive joints, stops and ground contact";
 
     fn variables() -> &'static [Variable<Self>] {
         static TABLE: OnceLock<Table> = OnceLock::new();
