@@ -68,6 +68,9 @@ enum BodyVar {
     Contact(usize),
     /// Ground geometry parameter, [`GROUND_NAMES`] order.
     Ground(usize),
+    /// Exoskeleton parameter `exo.<part>.<field>`, (part, field) in [`EXO_PARTS`] and
+    /// [`EXO_FIELDS`] order.
+    Exo(usize, usize),
     /// Initial coordinate `q0[i]` (parameter).
     Q0(usize),
     /// Initial velocity `qd0[i]` (parameter).
@@ -126,6 +129,29 @@ fn ground_field(params: &mut BodyParams, i: usize) -> Option<&mut f64> {
         4 => &mut g.patch_x0,
         5 => &mut g.patch_x1,
         6 => &mut g.patch_friction,
+        _ => return None,
+    })
+}
+
+/// The exoskeleton's parts and their fields (`exo.<part>.<field>`), as the FMU names them.
+const EXO_PARTS: [&str; 4] = ["pelvis", "thigh", "shank", "foot"];
+const EXO_FIELDS: [&str; 4] = ["mass", "com_x", "com_y", "inertia"];
+
+/// Exoskeleton parameter (`part`, `field`) of [`EXO_PARTS`] and [`EXO_FIELDS`].
+fn exo_field(params: &mut BodyParams, part: usize, field: usize) -> Option<&mut f64> {
+    let e = &mut params.exo;
+    let segment = match part {
+        0 => &mut e.pelvis,
+        1 => &mut e.thigh,
+        2 => &mut e.shank,
+        3 => &mut e.foot,
+        _ => return None,
+    };
+    Some(match field {
+        0 => &mut segment.mass,
+        1 => &mut segment.com_x,
+        2 => &mut segment.com_y,
+        3 => &mut segment.inertia,
         _ => return None,
     })
 }
@@ -217,6 +243,11 @@ impl BodyCore {
         }
         for (i, name) in GROUND_NAMES.iter().enumerate() {
             add(format!("ground.{name}"), BodyVar::Ground(i), Parameter, VarType::Real);
+        }
+        for (part, part_name) in EXO_PARTS.iter().enumerate() {
+            for (field, field_name) in EXO_FIELDS.iter().enumerate() {
+                add(format!("exo.{part_name}.{field_name}"), BodyVar::Exo(part, field), Parameter, VarType::Real);
+            }
         }
         add("trunk_fixed".into(), BodyVar::TrunkFixed, Parameter, VarType::Boolean);
         add("stops.enabled".into(), BodyVar::StopsEnabled, Parameter, VarType::Boolean);
@@ -311,6 +342,10 @@ impl Slave for BodyCore {
                     Some(field) => *field = v,
                     None => return Err(self.error("set", format!("no ground parameter {i}"))),
                 },
+                (BodyVar::Exo(part, field), Value::Real(v)) => match exo_field(&mut self.params, part, field) {
+                    Some(slot) => *slot = v,
+                    None => return Err(self.error("set", format!("no exoskeleton parameter ({part}, {field})"))),
+                },
                 (BodyVar::TrunkFixed, Value::Boolean(b)) => self.params.trunk_fixed = b,
                 (BodyVar::StopsEnabled, Value::Boolean(b)) => self.params.stops.enabled = b,
                 (var, value) => return Err(self.error("set", format!("{var:?} cannot be set to {value:?}"))),
@@ -394,6 +429,10 @@ impl Slave for BodyCore {
                 BodyVar::Ground(i) => {
                     let mut params = body.model().params;
                     ground_field(&mut params, i).map_or(f64::NAN, |v| *v)
+                }
+                BodyVar::Exo(part, field) => {
+                    let mut params = body.model().params;
+                    exo_field(&mut params, part, field).map_or(f64::NAN, |v| *v)
                 }
                 BodyVar::Q0(i) => self.q0[i],
                 BodyVar::Qd0(i) => self.qd0[i],
@@ -916,6 +955,29 @@ mod tests {
         assert!(controller.set_real(&[CONTROLLER_TORQUES as u32], &[1.0]).is_err(), "a torque is not an input");
         assert!(controller.set_real(&[CONTROLLER_VELOCITIES as u32 + 5], &[1.0]).is_ok());
         assert!(controller.get_real(&[9999], &mut values[..1]).is_err());
+    }
+
+    /// The exoskeleton's masses as start values, as the FMU's parameters: they reach the
+    /// model (its total mass, read back), and a bad one fails initialisation naming it.
+    #[test]
+    fn exoskeleton_parameters_reach_the_body() {
+        let start = |body: &BodyCore, name: &str, v: f64| StartValue {
+            value_reference: body.interface.variables.iter().find(|x| x.name == name).expect(name).value_reference,
+            value: Value::Real(v),
+        };
+        let mut body = BodyCore::new("body");
+        let values = [start(&body, "exo.pelvis.mass", 9.0), start(&body, "exo.thigh.mass", 2.5), start(&body, "exo.thigh.com_x", 0.06), start(&body, "exo.foot.inertia", 0.004)];
+        body.set_start_values(&values).expect("set");
+        body.initialize(0.0).expect("initialise");
+        let mut read = [0.0; 3];
+        let refs = [values[0].value_reference, values[2].value_reference, body.interface.variables.iter().find(|x| x.name == "mass.total").expect("mass.total").value_reference];
+        body.get_real(&refs, &mut read).expect("get");
+        assert_eq!(read[..2], [9.0, 0.06]);
+        assert!((read[2] - (75.0 + 9.0 + 5.0)).abs() < 1e-12, "mass.total {}", read[2]);
+        let mut bad = BodyCore::new("body");
+        bad.set_start_values(&[start(&bad, "exo.shank.mass", -1.0)]).expect("set");
+        let error = bad.initialize(0.0).expect_err("a negative mass").to_string();
+        assert!(error.contains("exo.shank.mass = -1"), "{error}");
     }
 
     #[test]
