@@ -117,7 +117,43 @@ impl Subject {
         for (key, value) in self.body_values() {
             body.parameters.insert(key, value);
         }
+        // The walking system starts standing: its pelvis height follows this subject's legs.
+        if description.walking.is_some() && !self.body.contains_key("pelvis.y0") {
+            if let Some(params) = self.body_params().map_err(|message| Error::Subject {
+                path: PathBuf::from(&self.source),
+                message,
+            })? {
+                let standing = fmu_body::scenario::standing_body(params);
+                body.parameters
+                    .insert("pelvis.y0".into(), toml::Value::Float(standing.q0[fmu_body::dof::PELVIS_Y]));
+            }
+        }
         Ok(())
+    }
+
+    /// The segments of this subject as the body derives them (`subject.height`/`mass` through
+    /// Winter's proportions, then every segment value the subject sets explicitly), or `None`
+    /// when it changes none of them (the default body). The exoskeleton's weight is left out of
+    /// the standing depth it gives (a fraction of a millimetre of contact depth).
+    pub fn body_params(&self) -> Result<Option<fmu_body::BodyParams>, String> {
+        use fmu_body::subject::{Subject as Size, DERIVED_NAMES, REFERENCE_HEIGHT, REFERENCE_MASS};
+        let sets = |name: &str| self.body.contains_key(name);
+        if !(sets("subject.height") || sets("subject.mass") || DERIVED_NAMES.iter().any(|n| sets(n))) {
+            return Ok(None);
+        }
+        let height = self.body.get("subject.height").copied().unwrap_or(REFERENCE_HEIGHT);
+        let mass = self.body.get("subject.mass").copied().unwrap_or(REFERENCE_MASS);
+        let mut derived = Size::new(height, mass).map_err(|e| e.to_string())?.derived();
+        for (i, name) in DERIVED_NAMES.iter().enumerate() {
+            if let (Some(&value), Some(field)) = (self.body.get(*name), derived.field(i)) {
+                *field = value;
+            }
+        }
+        Ok(Some(fmu_body::BodyParams {
+            segments: derived.segments,
+            passive: derived.passive,
+            ..fmu_body::BodyParams::default()
+        }))
     }
 
     /// The body parameters as system-file values.
@@ -198,6 +234,27 @@ mod tests {
         assert!(!description.fmu["controller"].parameters.contains_key("subject.mass"));
         description.walking.as_mut().expect("walking").body = "nobody".into();
         assert!(subject.apply(&mut description).expect_err("no such body").to_string().contains("\"nobody\""));
+    }
+
+    /// A taller subject stands with its pelvis higher by its longer legs; a subject that sets
+    /// no segment (an exoskeleton alone) keeps the default standing height.
+    #[test]
+    fn the_walking_start_stands_on_the_subjects_legs() {
+        let standing = |text: &str| {
+            let mut description = crate::system::SystemDescription::default_walking(Path::new("unused"));
+            let default = description.fmu["body"].parameters["pelvis.y0"].as_float().expect("y0");
+            parse(text).expect("valid").apply(&mut description).expect("applied");
+            (default, description.fmu["body"].parameters["pelvis.y0"].as_float().expect("y0"))
+        };
+        let (default, same) = standing("height = 1.8\nmass = 75\n");
+        assert_eq!(same.to_bits(), default.to_bits(), "the default subject stands as before, bit for bit");
+        let (_, exo_only) = standing("exoskeleton = \"indego\"\n");
+        assert_eq!(exo_only, default);
+        let (_, tall) = standing("height = 1.98\n");
+        // Same mass, same contact depth: the legs and the heel below the ankle 10 % longer.
+        let s = fmu_body::BodyParams::default().segments;
+        let rise = 0.1 * ((s.thigh.length + s.shank.length) * 0.06_f64.cos() - s.foot.heel_y);
+        assert!((tall - default - rise).abs() < 1e-12, "{tall} vs {default} + {rise}");
     }
 
     #[test]

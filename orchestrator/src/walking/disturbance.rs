@@ -283,8 +283,8 @@ pub struct DisturbanceTargets {
     pelvis_x: Option<u32>,
     /// The body's parameters by name (Real ones only).
     parameters: Vec<(String, u32)>,
-    /// The body's trunk mass (kg): the system's value, else the FMU's start value, else the
-    /// core's default.
+    /// The body's trunk mass (kg): the system's value, else the system's subject's, else the
+    /// FMU's start value, else the core's default.
     trunk_mass: Option<f64>,
     /// The body's thigh length (m), found as the trunk mass: the highest step it can clear.
     thigh_length: Option<f64>,
@@ -306,15 +306,27 @@ impl DisturbanceTargets {
             .filter(|v| v.name.starts_with("ground.") || v.name == "trunk.mass")
             .map(|v| (v.name.clone(), v.value_reference))
             .collect();
-        let defaults = fmu_body::BodyParams::default().segments;
+        let set = |name: &str| {
+            let v = interface.variable(name)?;
+            fmu.start_values.iter().rev().find_map(|s| match s.value {
+                Value::Real(m) if s.value_reference == v.value_reference => Some(m),
+                _ => None,
+            })
+        };
+        // A subject set in the system derives every segment value it does not set itself.
+        let subject = match (set("subject.height"), set("subject.mass")) {
+            (None, None) => None,
+            (height, mass) => Some(fmu_body::subject::Subject {
+                height: height.unwrap_or(fmu_body::subject::REFERENCE_HEIGHT),
+                mass: mass.unwrap_or(fmu_body::subject::REFERENCE_MASS),
+            }),
+        };
+        let defaults = subject.map_or_else(|| fmu_body::BodyParams::default().segments, |s| s.segments());
         let value = |name: &str, default: f64| {
             interface.variable(name).and_then(|v| {
-                let set = fmu.start_values.iter().find_map(|s| match s.value {
-                    Value::Real(m) if s.value_reference == v.value_reference => Some(m),
-                    _ => None,
-                });
                 // The in-process cores declare no start values: theirs is the core's default.
-                set.or_else(|| v.start.as_deref().and_then(|s| s.trim().parse().ok())).or(Some(default))
+                let start = || v.start.as_deref().and_then(|s| s.trim().parse().ok()).filter(|_| subject.is_none());
+                set(name).or_else(start).or(Some(default))
             })
         };
         let trunk_mass = value("trunk.mass", defaults.trunk.mass);
