@@ -26,7 +26,7 @@ fn run(setup: impl Fn(&Fmu)) -> Vec<f64> {
 }
 
 #[test]
-fn the_subject_parameters_come_last_and_move_no_reference() {
+fn the_subject_parameters_follow_the_ground_and_move_no_reference() {
     let names: Vec<&str> = body::BodyFmu::variables().iter().map(|v| v.name.as_str()).collect();
     let at = |n: &str| names.iter().position(|&v| v == n).unwrap();
     assert_eq!(at("subject.height"), at("ground.patch_friction") + 1);

@@ -9,6 +9,7 @@
 //! Only the variables the master, the scenarios and the optimiser use are exposed (a subset
 //! of the FMUs' interfaces). "Value references" are indices into the adapter's own table.
 
+use fmu_body::subject::{Explicit, Subject};
 use fmu_body::{dof, Body, BodyModel, BodyParams, OutputGroup, Outputs, NJ, NQ};
 use fmu_controller::params::{self as controller_params, ControllerParams, Joint};
 use fmu_controller::{Controller, ControllerConfig, JOINT_COUNT};
@@ -68,6 +69,8 @@ enum BodyVar {
     Contact(usize),
     /// Ground geometry parameter, [`GROUND_NAMES`] order.
     Ground(usize),
+    /// `subject.height` (0) or `subject.mass` (1).
+    Subject(usize),
     /// Exoskeleton parameter `exo.<part>.<field>`, (part, field) in [`EXO_PARTS`] and
     /// [`EXO_FIELDS`] order.
     Exo(usize, usize),
@@ -156,6 +159,9 @@ fn exo_field(params: &mut BodyParams, part: usize, field: usize) -> Option<&mut 
     })
 }
 
+/// Index of `trunk.mass` in [`fmu_body::subject::DERIVED_NAMES`]: the one derived value the in-process body sets.
+const TRUNK_MASS: usize = 0;
+
 /// First value reference of the in-process body's torque inputs (six, [`JOINTS`] order).
 const BODY_TORQUES: usize = 0;
 /// First value reference of its joint angles (six), followed by the six joint velocities.
@@ -174,6 +180,10 @@ pub struct BodyCore {
     qd0: [f64; NQ],
     torque: [f64; NJ],
     push: [f64; 2],
+    /// `subject.height`, `subject.mass`: the body's segments and passive moments, as in the
+    /// FMU, except the values set explicitly (here only `trunk.mass`, [`TRUNK_MASS`]).
+    subject: Subject,
+    explicit: Explicit,
     body: Option<Body>,
     outputs: Outputs,
     fresh: OutputsFresh,
@@ -244,6 +254,8 @@ impl BodyCore {
         for (i, name) in GROUND_NAMES.iter().enumerate() {
             add(format!("ground.{name}"), BodyVar::Ground(i), Parameter, VarType::Real);
         }
+        add("subject.height".into(), BodyVar::Subject(0), Parameter, VarType::Real);
+        add("subject.mass".into(), BodyVar::Subject(1), Parameter, VarType::Real);
         for (part, part_name) in EXO_PARTS.iter().enumerate() {
             for (field, field_name) in EXO_FIELDS.iter().enumerate() {
                 add(format!("exo.{part_name}.{field_name}"), BodyVar::Exo(part, field), Parameter, VarType::Real);
@@ -266,6 +278,8 @@ impl BodyCore {
             qd0: scenario.qd0,
             torque: [0.0; NJ],
             push: [0.0; 2],
+            subject: Subject::default(),
+            explicit: Explicit::default(),
             body: None,
             outputs: Outputs::default(),
             fresh: OutputsFresh::default(),
@@ -319,6 +333,8 @@ impl Slave for BodyCore {
         self.qd0 = self.default_qd0;
         self.torque = [0.0; NJ];
         self.push = [0.0; 2];
+        self.subject = Subject::default();
+        self.explicit = Explicit::default();
         self.body = None;
         self.fresh = OutputsFresh::default();
         Ok(())
@@ -334,7 +350,21 @@ impl Slave for BodyCore {
                 (BodyVar::GroundHeight, Value::Real(v)) => self.params.ground_height = v,
                 (BodyVar::Gravity, Value::Real(v)) => self.params.gravity = v,
                 (BodyVar::SolverStep, Value::Real(v)) => self.params.solver.step = v,
-                (BodyVar::TrunkMass, Value::Real(v)) => self.params.segments.trunk.mass = v,
+                (BodyVar::TrunkMass, Value::Real(v)) => {
+                    self.params.segments.trunk.mass = v;
+                    self.explicit.mark(TRUNK_MASS);
+                }
+                // As the FMU: every derived value not set explicitly follows the subject, so
+                // the order of the start values does not matter. Checked at initialisation.
+                (BodyVar::Subject(i), Value::Real(v)) => {
+                    if i == 0 {
+                        self.subject.height = v;
+                    } else {
+                        self.subject.mass = v;
+                    }
+                    let p = &mut self.params;
+                    self.explicit.apply(&self.subject, &mut p.segments, &mut p.passive);
+                }
                 (BodyVar::Torque(j), Value::Real(v)) => self.torque[j] = v,
                 (BodyVar::Push(axis), Value::Real(v)) if v.is_finite() => self.push[axis] = v,
                 // Checked by `BodyModel::new` at initialisation, as in the FMU.
@@ -355,6 +385,7 @@ impl Slave for BodyCore {
     }
 
     fn initialize(&mut self, start_time: f64) -> Result<(), SlaveError> {
+        self.subject.validate().map_err(|e| self.error("initialize", e))?;
         let model = BodyModel::new(self.params).map_err(|e| self.error("initialize", e))?;
         let mut body = Body::new(model, start_time, self.q0, self.qd0);
         body.torque = self.torque;
@@ -440,6 +471,8 @@ impl Slave for BodyCore {
                 BodyVar::Gravity => body.model().params.gravity,
                 BodyVar::SolverStep => body.model().params.solver.step,
                 BodyVar::TrunkMass => body.model().params.segments.trunk.mass,
+                BodyVar::Subject(0) => self.subject.height,
+                BodyVar::Subject(_) => self.subject.mass,
                 BodyVar::TrunkFixed | BodyVar::StopsEnabled => f64::NAN,
             };
         }
@@ -824,6 +857,55 @@ pub fn walking_interfaces() -> Vec<ModelInterface> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `subject.height`/`subject.mass` in process, as in the FMU: the segments of that subject
+    /// (total mass, read back), an explicit `trunk.mass` kept in either order of the start
+    /// values, the default subject the default body bit for bit, and a subject outside the
+    /// range refused at initialisation naming the value.
+    #[test]
+    fn a_subject_sets_the_in_process_body() {
+        assert_eq!(fmu_body::subject::DERIVED_NAMES[TRUNK_MASS], "trunk.mass");
+        let start = |body: &BodyCore, name: &str, v: f64| StartValue {
+            value_reference: body.interface.variables.iter().find(|x| x.name == name).expect(name).value_reference,
+            value: Value::Real(v),
+        };
+        let mass_total = |body: &mut BodyCore| {
+            let vr = body.interface.variables.iter().find(|x| x.name == "mass.total").unwrap().value_reference;
+            let mut v = [0.0];
+            body.get_real(&[vr], &mut v).unwrap();
+            v[0]
+        };
+        let mut body = BodyCore::new("body");
+        let values = [start(&body, "subject.height", 2.0), start(&body, "subject.mass", 100.0)];
+        body.set_start_values(&values).unwrap();
+        body.initialize(0.0).unwrap();
+        assert!((mass_total(&mut body) - 100.0).abs() < 1e-12);
+        let expected = Subject::new(2.0, 100.0).unwrap().segments();
+        assert_eq!(body.body().unwrap().model().params.segments, expected);
+        // trunk.mass explicit, before and after the subject.
+        for order in [["trunk.mass", "subject.height"], ["subject.height", "trunk.mass"]] {
+            let mut body = BodyCore::new("body");
+            let values: Vec<StartValue> =
+                order.iter().map(|&n| start(&body, n, if n == "trunk.mass" { 60.0 } else { 2.0 })).collect();
+            body.set_start_values(&values).unwrap();
+            body.initialize(0.0).unwrap();
+            let s = body.body().unwrap().model().params.segments;
+            let derived = Subject::new(2.0, 75.0).unwrap().segments();
+            assert_eq!((s.trunk.mass, s.thigh.length), (60.0, derived.thigh.length), "{order:?}");
+        }
+        let mut plain = BodyCore::new("body");
+        plain.initialize(0.0).unwrap();
+        let mut explicit = BodyCore::new("body");
+        let values = [start(&explicit, "subject.height", 1.8), start(&explicit, "subject.mass", 75.0)];
+        explicit.set_start_values(&values).unwrap();
+        explicit.initialize(0.0).unwrap();
+        assert_eq!(plain.body().unwrap().model(), explicit.body().unwrap().model());
+        let mut bad = BodyCore::new("body");
+        let values = [start(&bad, "subject.mass", 200.0)];
+        bad.set_start_values(&values).unwrap();
+        let error = bad.initialize(0.0).unwrap_err().to_string();
+        assert!(error.contains("subject.mass = 200: must be in [35, 150] kg"), "{error}");
+    }
     use crate::walking::scoring::StopReason;
     use crate::system::{resolve, SystemDescription};
     use crate::walking::WalkingEvaluator;
