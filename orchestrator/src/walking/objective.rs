@@ -247,9 +247,7 @@ impl optim::Objective for WalkingObjective {
     /// Such a position is scored by its nominal run alone (in `history.csv` too). Most
     /// positions do not improve their particle's best, so this saves most check runs.
     ///
-    /// With `--robust` the disturbed runs follow at the nominal step, on the same rule for
-    /// the worst of the scores (a nominal score that does not beat the incumbent is not run
-    /// further); a mean of the scores can rise above the nominal one, so then every case runs.
+    /// With `--robust` every disturbed case follows at the nominal step ([`robust_score`]).
     fn evaluate_against(&self, worker: &mut WalkingEvaluator, x: &[f64], incumbent: f64) -> optim::Evaluation {
         let step = self.settings.step;
         let nominal = run_at(worker, x, step, self.settings.fitness);
@@ -264,7 +262,7 @@ impl optim::Objective for WalkingObjective {
         };
         match &self.settings.robust {
             None => nominal,
-            Some(robust) => robust_score(worker, x, robust, nominal, incumbent),
+            Some(robust) => robust_score(worker, x, robust, nominal),
         }
     }
 }
@@ -329,37 +327,33 @@ fn robust_score(
     x: &[f64],
     robust: &crate::robustness::battery::RobustSettings,
     mut nominal: optim::Evaluation,
-    incumbent: f64,
 ) -> optim::Evaluation {
     use crate::robustness::battery::Combine;
     let (mut worst, mut sum, mut survived, mut ran) = (nominal.fitness, nominal.fitness, 0usize, 0usize);
-    // `survive` and `worst` take the least of the scores, which cannot beat the incumbent if the
-    // nominal's does not: the swarm moves the same without the cases. CMA-ES, though, ranks a
-    // whole generation by these scores, where a case not survived is 10⁶ worse than the nominal
-    // score: skipping them would rank most samples by their nominal run. So every case runs for
-    // every candidate.
-    let _ = incumbent;
-    {
-        for case in &robust.cases {
-            let fitness = match worker.run_disturbed(x, case, &mut crate::master::NoObserver) {
-                Ok(d) => {
-                    survived += usize::from(d.survived);
-                    match robust.combine {
-                        // A survived case does not bind.
-                        Combine::Survive if d.survived => f64::INFINITY,
-                        _ => d.robust_fitness,
-                    }
+    // Every case runs for every candidate, whatever its incumbent. `survive` and `worst` take
+    // the least of the scores, which cannot beat the incumbent if the nominal's does not, so the
+    // swarm would move the same without them; but CMA-ES ranks a whole generation by these
+    // scores, and a case not survived is 10⁶ worse than any nominal score: skipping the cases
+    // would rank most samples by their nominal run alone.
+    for case in &robust.cases {
+        let fitness = match worker.run_disturbed(x, case, &mut crate::master::NoObserver) {
+            Ok(d) => {
+                survived += usize::from(d.survived);
+                match robust.combine {
+                    // A survived case does not bind.
+                    Combine::Survive if d.survived => f64::INFINITY,
+                    _ => d.robust_fitness,
                 }
-                // The evaluator refuses only what the objective's checks let through by
-                // mistake: rank it worst, as a refused parameter set is.
-                Err(_) => f64::NAN,
-            };
-            ran += 1;
-            if fitness.is_nan() || fitness < worst {
-                worst = fitness;
             }
-            sum += fitness;
+            // The evaluator refuses only what the objective's checks let through by
+            // mistake: rank it worst, as a refused parameter set is.
+            Err(_) => f64::NAN,
+        };
+        ran += 1;
+        if fitness.is_nan() || fitness < worst {
+            worst = fitness;
         }
+        sum += fitness;
     }
     nominal.fitness = match robust.combine {
         Combine::Survive | Combine::Worst => worst,
