@@ -194,16 +194,7 @@ impl SystemDescription {
 /// one foot 0.1 m ahead) and the physical stops on (SPEC 5.4). The system file sets it through
 /// [`walking_body_start_values`]; [`crate::walking::direct`] builds it directly.
 pub fn walking_body() -> fmu_body::scenario::Scenario {
-    walking_body_for(fmu_body::subject::Subject::default())
-}
-
-/// [`walking_body`] for a subject of another height and mass: its segments and passive moments
-/// ([`fmu_body::subject`]), standing in the same posture on its longer or shorter legs
-/// ([`fmu_body::scenario::standing_subject`]: `pelvis.y0` follows the legs and the weight).
-pub fn walking_body_for(subject: fmu_body::subject::Subject) -> fmu_body::scenario::Scenario {
-    let (mut body, standing) = (fmu_body::scenario::swing(), fmu_body::scenario::standing_subject(subject));
-    body.params.segments = standing.params.segments;
-    body.params.passive = standing.params.passive;
+    let (mut body, standing) = (fmu_body::scenario::swing(), fmu_body::scenario::standing());
     body.params.trunk_fixed = standing.params.trunk_fixed;
     body.params.stops.enabled = true;
     body.params.ground_height = standing.params.ground_height;
@@ -212,16 +203,10 @@ pub fn walking_body_for(subject: fmu_body::subject::Subject) -> fmu_body::scenar
     body
 }
 
-/// The start values that make the body FMU [`walking_body`], as FMU parameter names.
+/// The start values that make the body FMU [`walking_body`], as FMU parameter names. A subject
+/// of another size stands on its own legs through [`crate::subject::Subject::apply`].
 pub fn walking_body_start_values() -> Vec<(String, toml::Value)> {
-    walking_body_start_values_for(fmu_body::subject::Subject::default())
-}
-
-/// The start values that make the body FMU [`walking_body_for`] `subject`: those of
-/// [`walking_body_start_values`] for its posture, and `subject.height`, `subject.mass` unless
-/// it is the default subject (the FMU's start values, so a default system file stays as it was).
-pub fn walking_body_start_values_for(subject: fmu_body::subject::Subject) -> Vec<(String, toml::Value)> {
-    let body = walking_body_for(subject);
+    let body = walking_body();
     let mut values = vec![
         ("trunk_fixed".to_owned(), toml::Value::Boolean(body.params.trunk_fixed)),
         ("stops.enabled".to_owned(), toml::Value::Boolean(body.params.stops.enabled)),
@@ -233,10 +218,6 @@ pub fn walking_body_start_values_for(subject: fmu_body::subject::Subject) -> Vec
     ];
     for (j, joint) in crate::walking::scoring::JOINTS.iter().enumerate() {
         values.push((format!("{joint}.angle0"), toml::Value::Float(body.q0[fmu_body::dof::HIP_L + j])));
-    }
-    if subject != fmu_body::subject::Subject::default() {
-        values.push(("subject.height".to_owned(), toml::Value::Float(subject.height)));
-        values.push(("subject.mass".to_owned(), toml::Value::Float(subject.mass)));
     }
     values
 }
@@ -680,29 +661,6 @@ pub fn start_value(
 mod tests {
     use super::*;
     use crate::fmu::description::VariableInfo;
-
-    /// The default walking body is the default subject's, and its start values name no subject;
-    /// a 2.0 m, 100 kg subject stands on legs 2.0/1.8 as long (pelvis.y0 from its segments and
-    /// weight) and its start values carry the subject.
-    #[test]
-    fn the_walking_body_follows_the_subject() {
-        use fmu_body::subject::Subject;
-        let (default, plain) = (walking_body_for(Subject::default()), walking_body());
-        assert_eq!((default.params, default.q0, default.qd0), (plain.params, plain.q0, plain.qd0));
-        assert!(!walking_body_start_values().iter().any(|(k, _)| k.starts_with("subject.")));
-        let subject = Subject::new(2.0, 100.0).unwrap();
-        let tall = walking_body_for(subject);
-        let s = tall.params.segments;
-        assert_eq!(s, subject.segments());
-        let standing = fmu_body::scenario::standing_pelvis_height(&tall.params, 0.06);
-        assert_eq!(tall.q0[fmu_body::dof::PELVIS_Y], standing);
-        let legs = |p: &fmu_body::BodyParams| p.segments.thigh.length + p.segments.shank.length - p.segments.foot.heel_y;
-        assert!((legs(&tall.params) / legs(&plain.params) - 2.0 / 1.8).abs() < 1e-12);
-        let values = walking_body_start_values_for(subject);
-        let value = |name: &str| values.iter().find(|(k, _)| k == name).and_then(|(_, v)| v.as_float());
-        assert_eq!((value("subject.height"), value("subject.mass")), (Some(2.0), Some(100.0)));
-        assert_eq!(value("pelvis.y0"), Some(standing));
-    }
 
     fn var(name: &str, vr: u32, causality: Causality, var_type: VarType) -> VariableInfo {
         VariableInfo {

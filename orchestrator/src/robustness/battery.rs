@@ -63,6 +63,18 @@ pub struct Scan {
     pub phases: Option<Vec<f64>>,
 }
 
+impl Scan {
+    /// The phases this scan runs `kind` at: its own or [`DEFAULT_PHASES`] for a push, one
+    /// `None` for the other kinds.
+    pub fn phases(&self, kind: DisturbanceKind) -> Vec<Option<f64>> {
+        match (&self.phases, kind.is_push()) {
+            (Some(phases), true) => phases.iter().copied().map(Some).collect(),
+            (None, true) => DEFAULT_PHASES.iter().copied().map(Some).collect(),
+            (_, false) => vec![None],
+        }
+    }
+}
+
 /// The file as written.
 #[derive(Debug, Clone, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -178,30 +190,22 @@ fn check_scan(kind: DisturbanceKind, scan: &Scan) -> Result<(), String> {
     if scan.grid.is_empty() {
         return Err("the grid is empty".into());
     }
-    let phases = match (&scan.phases, kind.is_push()) {
+    match (&scan.phases, kind.is_push()) {
         (Some(phases), true) if phases.is_empty() => return Err("phases is empty".into()),
-        (Some(phases), true) => phases.clone(),
-        (None, true) => DEFAULT_PHASES.to_vec(),
         (Some(_), false) => return Err("only pushes have phases".into()),
-        (None, false) => vec![],
-    };
+        _ => {}
+    }
+    let phases = scan.phases(kind);
     for (i, p) in phases.iter().enumerate() {
-        if phases[..i].contains(p) {
+        if let Some(p) = p.filter(|p| phases[..i].contains(&Some(*p))) {
             return Err(format!("phase {p} is given twice"));
         }
     }
     for &magnitude in &scan.grid {
-        let probe_phase = phases.first().copied();
-        Disturbance {
-            kind,
-            magnitude,
-            phase: probe_phase,
-        }
-        .validate()
-        .map_err(|e| e.message)
-        .map_err(|m| format!("{magnitude} {}: {m}", kind.unit()))?;
         for &phase in &phases {
-            Disturbance { kind, magnitude, phase: Some(phase) }.validate().map_err(|e| e.message)?;
+            Disturbance { kind, magnitude, phase }
+                .validate()
+                .map_err(|e| format!("{magnitude} {}: {}", kind.unit(), e.message))?;
         }
     }
     let easy_to_hard = scan.grid.windows(2).all(|w| if kind.larger_is_harder() { w[0] < w[1] } else { w[0] > w[1] });

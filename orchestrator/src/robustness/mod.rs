@@ -200,12 +200,7 @@ fn case_from(disturbance: Option<Disturbance>, e: &optim::Evaluation) -> CaseRes
 fn scan_runs(battery: &Battery) -> Vec<Disturbance> {
     let mut runs = Vec::new();
     for (kind, scan) in &battery.scans {
-        let phases: Vec<Option<f64>> = match &scan.phases {
-            Some(phases) if kind.is_push() => phases.iter().copied().map(Some).collect(),
-            None if kind.is_push() => battery::DEFAULT_PHASES.iter().copied().map(Some).collect(),
-            _ => vec![None],
-        };
-        for phase in phases {
+        for phase in scan.phases(*kind) {
             for &magnitude in &scan.grid {
                 runs.push(Disturbance {
                     kind: *kind,
@@ -243,11 +238,7 @@ pub fn scan(settings: &ScanSettings, battery: &Battery) -> Result<RobustnessRepo
     let mut kinds = Vec::new();
     let mut next = 1;
     for (kind, scan) in &battery.scans {
-        let phases: Vec<Option<f64>> = match &scan.phases {
-            Some(phases) if kind.is_push() => phases.iter().copied().map(Some).collect(),
-            None if kind.is_push() => battery::DEFAULT_PHASES.iter().copied().map(Some).collect(),
-            _ => vec![None],
-        };
+        let phases = scan.phases(*kind);
         let mut survived = Vec::with_capacity(phases.len());
         for _ in &phases {
             survived.push(cases[next..next + scan.grid.len()].iter().map(|c| c.survived).collect::<Vec<bool>>());
