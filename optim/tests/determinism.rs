@@ -230,27 +230,31 @@ fn interleaved_speedup_runs_the_same_swarm_as_an_ordinary_run() {
     assert!(measured.slowdown() > 0.0, "{measured:?}");
 }
 
-/// Scores that depend on the worker (here: on how many evaluations it has made) differ
+/// Scores that depend on the worker (here: on which worker it is, numbered as created) differ
 /// between the 1-thread and the many-thread evaluation of a batch: an error, not a number.
-struct WorkerDependent;
+/// (Counting each worker's evaluations instead could not fail when one of the two workers
+/// happens to take the whole batch in order, as it did on a loaded CI machine.)
+#[derive(Default)]
+struct WorkerDependent {
+    workers_created: std::sync::atomic::AtomicU64,
+}
 
 impl Objective for WorkerDependent {
-    type Worker = Cell<u64>;
+    type Worker = u64;
     type Error = std::convert::Infallible;
     fn bounds(&self) -> Vec<(f64, f64)> {
         vec![(-1.0, 1.0); 2]
     }
-    fn new_worker(&self) -> Result<Cell<u64>, Self::Error> {
-        Ok(Cell::new(0))
+    fn new_worker(&self) -> Result<u64, Self::Error> {
+        Ok(self.workers_created.fetch_add(1, std::sync::atomic::Ordering::SeqCst))
     }
-    fn evaluate(&self, worker: &mut Cell<u64>, x: &[f64]) -> Evaluation {
-        worker.set(worker.get() + 1);
-        Evaluation::new(x[0] * x[0] + worker.get() as f64, Vec::new())
+    fn evaluate(&self, worker: &mut u64, x: &[f64]) -> Evaluation {
+        Evaluation::new(x[0] * x[0] + *worker as f64, Vec::new())
     }
 }
 
 #[test]
 fn interleaved_speedup_refuses_a_non_deterministic_objective() {
-    let error = optim::interleaved_speedup(&WorkerDependent, PsoConfig::new(6, 3, 1), 2, None).unwrap_err();
+    let error = optim::interleaved_speedup(&WorkerDependent::default(), PsoConfig::new(6, 3, 1), 2, None).unwrap_err();
     assert!(error.to_string().contains("not deterministic"), "{error}");
 }
