@@ -11,7 +11,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-use orchestrator::commands::{bench, check, export_ssp, inspect, optimize, robustness, scenario, simulate};
+use orchestrator::commands::{bench, check, export_ssp, inspect, optimize, robustness, scenario, simulate, torque_speed};
 
 #[derive(Parser)]
 #[command(name = "orchestrator", version, about = "FMI 2.0 and FMI 3.0 co-simulation master for the exoskeleton gait FMUs")]
@@ -38,6 +38,9 @@ enum Command {
     /// How large a push, step, slope, payload or slippery patch a gait survives: the
     /// disturbance battery, a table, robustness.json and a survival map.
     Robustness(robustness::RobustnessArgs),
+    /// The drive requirements of walks side by side: per joint peak and RMS torque, speed,
+    /// power and the torque-speed envelopes (from optimize and scenario walk summaries).
+    TorqueSpeed(torque_speed::TorqueSpeedArgs),
     /// Benchmark the optimiser: the full default run, its peak memory, and the speed-up
     /// from 1 thread to several (in process unless --fmi).
     BenchOptimize(bench::BenchArgs),
@@ -61,6 +64,7 @@ fn main() -> ExitCode {
         Command::Scenario(args) => scenario::run(args).map(success),
         Command::Optimize(args) => optimize::run(args).map(optimize::RunEnd::exit_code),
         Command::Robustness(args) => robustness::run(args).map(success),
+        Command::TorqueSpeed(args) => torque_speed::run(args).map(success),
         Command::BenchOptimize(args) => bench::run(args).map(success),
     };
     match result {

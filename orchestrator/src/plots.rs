@@ -641,3 +641,125 @@ if (frames.length) draw();
 pub fn output_path(dir: &Path, name: &str) -> PathBuf {
     dir.join(name)
 }
+
+/// The torque-speed plane of each joint type (`walk_torque_speed.png`): every sample of both
+/// legs in the envelopes' window (θ̇, τ signed: motoring in the first and third quadrants,
+/// braking in the second and fourth) and each envelope's staircase mirrored into the four
+/// quadrants: the curve a drive must enclose.
+pub fn torque_speed(path: &Path, title: &str, recorder: &Recorder, envelopes: &[crate::gait::torque_speed::TorqueSpeed]) -> Result<(), Error> {
+    let to_error = plot_error(path);
+    let time = recorder.times();
+    let root = BitMapBackend::new(path, (520 * envelopes.len().max(1) as u32, 460)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| to_error(e.to_string()))?;
+    let root = root.titled(title, ("sans-serif", 22)).map_err(|e| to_error(e.to_string()))?;
+    for (area, envelope) in root.split_evenly((1, envelopes.len().max(1))).iter().zip(envelopes) {
+        let joint = &envelope.joint;
+        let mut legs = Vec::new();
+        for (side, color) in [("l", LEFT_COLOR), ("r", RIGHT_COLOR)] {
+            let tau = series(recorder, &format!("{joint}_{side}.torque"))?;
+            let speed = series(recorder, &format!("{joint}_{side}.velocity"))?;
+            let points: Vec<(f64, f64)> = (0..time.len().min(tau.len()).min(speed.len()))
+                .filter(|&k| time[k] >= envelope.from_s && speed[k].is_finite() && tau[k].is_finite())
+                .map(|k| (speed[k], tau[k]))
+                .collect();
+            legs.push((side, color, points));
+        }
+        let speed_max = 1.08 * envelope.peak_speed_rad_per_s.max(1e-3);
+        let torque_max = 1.08 * envelope.peak_abs_torque_nm.max(1e-3);
+        let mut chart = ChartBuilder::on(area)
+            .caption(
+                format!(
+                    "{joint}: peak {:.0} N·m, RMS {:.0} N·m, {:.1} rad/s, {:.0} W",
+                    envelope.peak_abs_torque_nm, envelope.rms_torque_nm, envelope.peak_speed_rad_per_s, envelope.peak_power_w
+                ),
+                ("sans-serif", 16),
+            )
+            .margin(8)
+            .x_label_area_size(32)
+            .y_label_area_size(56)
+            .build_cartesian_2d(-speed_max..speed_max, -torque_max..torque_max)
+            .map_err(|e| to_error(e.to_string()))?;
+        chart
+            .configure_mesh()
+            .x_desc("joint speed dθ/dt (rad/s)")
+            .y_desc("exoskeleton torque τ (N·m)")
+            .light_line_style(WHITE)
+            .draw()
+            .map_err(|e| to_error(e.to_string()))?;
+        for (side, color, points) in legs {
+            chart
+                .draw_series(points.into_iter().map(|p| Pixel::new(p, color.mix(0.5))))
+                .map_err(|e| to_error(e.to_string()))?
+                .label(if side == "l" { "left" } else { "right" })
+                .legend(move |(x, y)| Circle::new((x + 9, y), 3, color.filled()));
+        }
+        let stairs = envelope.staircase();
+        for (i, (sx, sy)) in [(1.0, 1.0), (-1.0, 1.0), (-1.0, -1.0), (1.0, -1.0)].into_iter().enumerate() {
+            let quadrant: Vec<(f64, f64)> = stairs.iter().map(|&(w, t)| (sx * w, sy * t)).collect();
+            let series = chart
+                .draw_series(std::iter::once(PathElement::new(quadrant, BLACK.stroke_width(2))))
+                .map_err(|e| to_error(e.to_string()))?;
+            if i == 0 {
+                series
+                    .label("envelope")
+                    .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], BLACK.stroke_width(2)));
+            }
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .position(SeriesLabelPosition::UpperRight)
+            .draw()
+            .map_err(|e| to_error(e.to_string()))?;
+    }
+    root.present().map_err(|e| to_error(e.to_string()))?;
+    Ok(())
+}
+
+/// Several runs' envelopes per joint type, one staircase each (|θ̇|, |τ|): the comparison of
+/// `orchestrator torque-speed`. `runs` are (label, envelopes in [`crate::gait::torque_speed::JOINT_TYPES`] order).
+pub fn torque_speed_comparison(path: &Path, title: &str, runs: &[(String, Vec<crate::gait::torque_speed::TorqueSpeed>)]) -> Result<(), Error> {
+    const PALETTE: [RGBColor; 8] = [
+        RGBColor(31, 119, 180),
+        RGBColor(214, 39, 40),
+        RGBColor(44, 160, 44),
+        RGBColor(255, 127, 14),
+        RGBColor(148, 103, 189),
+        RGBColor(140, 86, 75),
+        RGBColor(227, 119, 194),
+        RGBColor(23, 190, 207),
+    ];
+    let joints = crate::gait::torque_speed::JOINT_TYPES;
+    // Owned coordinates first: the panels' lines borrow their x values.
+    let stairs: Vec<Vec<Vec<(f64, f64)>>> = joints
+        .iter()
+        .map(|joint| {
+            runs.iter()
+                .map(|(_, envelopes)| envelopes.iter().find(|e| e.joint == *joint).map(|e| e.staircase()).unwrap_or_default())
+                .collect()
+        })
+        .collect();
+    let xs: Vec<Vec<Vec<f64>>> = stairs.iter().map(|per_run| per_run.iter().map(|s| s.iter().map(|p| p.0).collect()).collect()).collect();
+    let panels: Vec<Panel<'_>> = joints
+        .iter()
+        .enumerate()
+        .map(|(j, joint)| Panel {
+            title: format!("{joint}: torque needed at each speed"),
+            x_label: "|dθ/dt| (rad/s)".into(),
+            y_label: "|τ| (N·m)".into(),
+            lines: runs
+                .iter()
+                .enumerate()
+                .map(|(r, (label, _))| Line {
+                    label: label.clone(),
+                    x: &xs[j][r],
+                    y: stairs[j][r].iter().map(|p| p.1).collect(),
+                    color: PALETTE[r % PALETTE.len()],
+                    dashed: r >= PALETTE.len(),
+                })
+                .collect(),
+        })
+        .collect();
+    draw_figure(path, title, 1, joints.len(), &panels)
+}

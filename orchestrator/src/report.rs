@@ -111,6 +111,9 @@ pub fn step_check(
     Ok(StepCheck::from_outcome(step, &outcome, nominal_completed))
 }
 
+/// The title of `walk_torque_speed.png`.
+pub(crate) const TORQUE_SPEED_TITLE: &str = "torque against speed per joint, both legs, after the start-up";
+
 /// Re-runs the best position through the same system, writing its parameters, trajectory
 /// CSV, walking plots and [`BestSummary`] into `dir`.
 pub fn best_gait(
@@ -165,6 +168,7 @@ pub fn best_gait(
     crate::plots::animation_html(&dir.join("walk_animation.html"), "best gait", &crate::plots::poses(&recorder, 0.02)?, 0.0)?;
     let forces = crate::gait::filtered_forces(&recorder)?;
     crate::plots::ground_force(&dir.join("walk_grf.png"), "best gait: vertical ground force per foot, filtered", &forces, &gait.ground_force)?;
+    crate::plots::torque_speed(&dir.join("walk_torque_speed.png"), TORQUE_SPEED_TITLE, &recorder, &gait.torque_speed)?;
     if let Some(cycle) = gait.cycle.as_ref() {
         // One steady stride every 0.05 s, spread 0.4 m apart so that the figures do not overlap.
         let stride: Vec<_> = crate::plots::poses(&recorder, 0.05)?

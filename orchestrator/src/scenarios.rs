@@ -210,6 +210,9 @@ pub fn run(kind: ScenarioKind, options: &ScenarioOptions) -> Result<ScenarioRepo
             let path = options.out_dir.join("walk_grf.png");
             plots::ground_force(&path, "vertical ground force per foot, filtered", &forces, &gait.ground_force)?;
             files.push(path);
+            let path = options.out_dir.join("walk_torque_speed.png");
+            plots::torque_speed(&path, crate::report::TORQUE_SPEED_TITLE, recorder, &gait.torque_speed)?;
+            files.push(path);
             if let Some(outcome) = &simulation.walking {
                 let summary = walk_summary(&system, outcome, gait)?;
                 let path = options.out_dir.join("walk_summary.json");

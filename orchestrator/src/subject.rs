@@ -5,6 +5,7 @@
 //! height = 1.55           # m: the body's subject.height (segments from Winter's proportions)
 //! mass = 50               # kg: subject.mass
 //! exoskeleton = "indego"  # a preset of orchestrator/exo/ (indego, rewalk, ekso) or a path to one
+//! exoskeleton_mass = 25   # kg: the preset's layout, every part's mass and inertia scaled to this total
 //! [body]                  # any body parameter, over the derived and the preset's values
 //! "exo.thigh.mass" = 3.5
 //! ```
@@ -34,6 +35,7 @@ struct SubjectFile {
     height: Option<f64>,
     mass: Option<f64>,
     exoskeleton: Option<String>,
+    exoskeleton_mass: Option<f64>,
     #[serde(default)]
     body: BTreeMap<String, f64>,
 }
@@ -85,10 +87,21 @@ impl Subject {
                 body.insert(key.to_owned(), value);
             }
         }
-        let exoskeleton = match &file.exoskeleton {
-            None => None,
-            Some(name) => {
-                let preset = preset(name, path.parent().unwrap_or(Path::new("."))).map_err(bad)?;
+        let exoskeleton = match (&file.exoskeleton, file.exoskeleton_mass) {
+            (None, None) => None,
+            (None, Some(total)) => {
+                return Err(bad(format!(
+                    "exoskeleton_mass = {total} needs an exoskeleton (a preset) whose layout it scales"
+                )))
+            }
+            (Some(name), total) => {
+                let mut preset = preset(name, path.parent().unwrap_or(Path::new("."))).map_err(bad)?;
+                if let Some(total) = total {
+                    if !(total.is_finite() && total > 0.0) {
+                        return Err(bad(format!("exoskeleton_mass = {total}: must be a positive number (kg)")));
+                    }
+                    preset = preset.scaled_to(total);
+                }
                 body.extend(preset.body);
                 Some(preset.name)
             }
@@ -162,6 +175,22 @@ impl Subject {
     }
 }
 
+impl PresetFile {
+    /// The same layout at `total` kg: every part's mass and inertia times total / total_mass,
+    /// its centres of mass kept (the same device, built heavier or lighter).
+    fn scaled_to(mut self, total: f64) -> Self {
+        let factor = total / self.total_mass;
+        for (key, value) in self.body.iter_mut() {
+            if key.ends_with(".mass") || key.ends_with(".inertia") {
+                *value *= factor;
+            }
+        }
+        self.name = format!("{} scaled to {total} kg", self.name);
+        self.total_mass = total;
+        self
+    }
+}
+
 /// The preset `name` (built in) or the preset file at `name` (relative to `base`), checked:
 /// its exoskeleton masses add up to its stated total.
 fn preset(name: &str, base: &Path) -> Result<PresetFile, String> {
@@ -224,6 +253,20 @@ mod tests {
     }
 
     #[test]
+    fn an_exoskeleton_mass_scales_the_presets_layout() {
+        let rewalk = parse("exoskeleton = \"rewalk\"\n").expect("valid");
+        let heavy = parse("exoskeleton = \"rewalk\"\nexoskeleton_mass = 25\n").expect("valid");
+        assert_eq!(heavy.exoskeleton.as_deref(), Some("ReWalk scaled to 25 kg"));
+        let factor = 25.0 / 23.3;
+        for (key, value) in &rewalk.body {
+            let expected = if key.ends_with(".mass") || key.ends_with(".inertia") { value * factor } else { *value };
+            assert!((heavy.body[key] - expected).abs() < 1e-12, "{key}: {} vs {expected}", heavy.body[key]);
+        }
+        let total: f64 = heavy.body.iter().filter(|(k, _)| k.ends_with(".mass")).map(|(k, v)| if k.starts_with("exo.pelvis") { *v } else { 2.0 * v }).sum();
+        assert!((total - 25.0).abs() < 1e-9, "{total}");
+    }
+
+    #[test]
     fn a_subject_is_applied_to_the_walking_body() {
         let subject = parse("mass = 60\nexoskeleton = \"ekso\"\n").expect("valid");
         let mut description = crate::system::SystemDescription::default_walking(Path::new("unused"));
@@ -265,6 +308,8 @@ mod tests {
             ("exoskeleton = \"rewolk\"\n", "unknown exoskeleton \"rewolk\" (did you mean rewalk?)"),
             ("exoskeleton = \"missing.toml\"\n", "missing.toml"),
             ("weight = 70\n", "unknown field"),
+            ("exoskeleton_mass = 25\n", "exoskeleton_mass = 25 needs an exoskeleton"),
+            ("exoskeleton = \"ekso\"\nexoskeleton_mass = -3\n", "exoskeleton_mass = -3: must be a positive number"),
         ] {
             let message = parse(text).expect_err(text);
             assert!(message.contains(needle), "{text}: {message}");

@@ -310,6 +310,8 @@ fn effort_at_a_speed_through_fmus_with_each_optimiser() {
             serde_json::from_str(&std::fs::read_to_string(run.join("best/summary.json")).expect("summary.json")).expect("json");
         assert!(summary["metrics"]["body_mass"].as_f64().is_some_and(|m| (m - 75.0).abs() < 1e-9), "{summary}");
         assert!(run.join("best/walk_grf.png").is_file(), "{optimiser}: no walk_grf.png");
+        assert!(run.join("best/walk_torque_speed.png").is_file(), "{optimiser}: no walk_torque_speed.png");
+        assert_eq!(summary["gait"]["torque_speed"].as_array().map(Vec::len), Some(3), "{optimiser}: hip, knee, ankle envelopes");
     }
 }
 

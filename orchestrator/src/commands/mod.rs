@@ -10,6 +10,7 @@ pub mod optimize;
 pub mod robustness;
 pub mod scenario;
 pub mod simulate;
+pub mod torque_speed;
 
 use crate::locate;
 use crate::system::ResolvedSystem;
@@ -134,4 +135,17 @@ pub(crate) fn print_gait(g: &crate::gait::GaitSummary) {
         .map(|j| format!("{} {:.0}/{:.0} N·m {:.1} rad/s", j.joint, j.peak_abs_torque_nm, j.mean_abs_torque_nm, j.peak_speed_rad_per_s))
         .collect();
     println!("effort per joint (peak/mean |τ|, peak speed): {}", effort.join(", "));
+    for t in &g.torque_speed {
+        println!(
+            "  {} drive (both legs, after start-up): peak {:.0} N·m, RMS {:.0} N·m, {:.1} rad/s (99 % of the time under {:.0} N·m, {:.1} rad/s), power {:.0} W / braking {:.0} W",
+            t.joint,
+            t.peak_abs_torque_nm,
+            t.rms_torque_nm,
+            t.peak_speed_rad_per_s,
+            t.p99_abs_torque_nm,
+            t.p99_speed_rad_per_s,
+            t.peak_power_w,
+            t.peak_braking_power_w
+        );
+    }
 }

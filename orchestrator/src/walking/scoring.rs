@@ -249,6 +249,12 @@ impl RunMetrics {
         }
     }
 
+    /// The squared-torque cost of transport E = ∫Στ² dt / (m·g·max(D, 1 m)) (N·m·s), m the
+    /// total mass, exoskeleton included; infinite or NaN without a body weight.
+    pub fn effort(&self) -> f64 {
+        self.torque_squared / (self.body_weight * self.distance.max(1.0))
+    }
+
     /// Mean of Σ_joints |τ| over the run (N·m).
     pub fn mean_abs_torque(&self) -> f64 {
         if self.time > 0.0 {
@@ -677,7 +683,7 @@ impl Fitness {
     /// The squared-torque cost of transport E of `Effort` (N·m·s); infinite or NaN without a
     /// body weight.
     pub fn effort(&self, metrics: &RunMetrics) -> f64 {
-        metrics.torque_squared / (metrics.body_weight * metrics.distance.max(1.0))
+        metrics.effort()
     }
 
     /// P_v of `Effort`: 0 inside the speed band, quadratic outside.

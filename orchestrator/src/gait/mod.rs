@@ -32,7 +32,11 @@
 //!   the same hip height takes at that speed, by Alexander's relation (see
 //!   [`alexander1976_stride_length`]).
 //! * **Effort per joint** ([`JointEffort`]): from the recorded exoskeleton torques and joint
-//!   velocities over the whole run, the figures a motor is sized from.
+//!   velocities over the whole run.
+//! * **Torque-speed envelopes** ([`torque_speed`]): per joint type, both legs pooled, after
+//!   start-up: the figures a motor is sized from.
+
+pub mod torque_speed;
 
 use std::f64::consts::{PI, SQRT_2};
 
@@ -119,6 +123,8 @@ pub struct GaitSummary {
     pub ground_force: GroundForce,
     /// Per joint, [`crate::walking::scoring::JOINTS`] order.
     pub joint_effort: Vec<JointEffort>,
+    /// Per joint type (hip, knee, ankle), both legs, after start-up.
+    pub torque_speed: Vec<torque_speed::TorqueSpeed>,
 }
 
 /// Heel strikes in `force` (N) sampled at `times` (s), after `after` (s): rising crossings
@@ -282,6 +288,7 @@ fn analyse_columns(c: &Columns, normative: &NormativeCycle, options: &GaitOption
         spatiotemporal: spatiotemporal(c, &left, &right),
         ground_force: ground_force(&forces, options),
         joint_effort: joint_effort(&c.time, &c.torques, &c.velocities),
+        torque_speed: torque_speed::torque_speed(&c.time, &c.torques, &c.velocities, options.startup_time),
         heel_strikes_left: left,
         heel_strikes_right: right,
         speed_after_startup_mps,
@@ -516,7 +523,7 @@ pub struct Spatiotemporal {
 const HEALTHY_RELATION: &str =
     "stride/hip height = 2.3 (v^2/(g hip height))^0.3 (Alexander 1976, Nature 261:129-130)";
 
-/// The loads a joint's motor is sized from, over the whole recorded run.
+/// Effort of one joint over the whole recorded run.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct JointEffort {
     pub joint: String,
