@@ -137,6 +137,20 @@ pub enum OptimError {
     /// The checkpoint parsed but is inconsistent (with itself, the run config or the objective).
     #[error("checkpoint does not match: {0}")]
     CheckpointMismatch(String),
+
+    /// MPI cannot be used here (not started by a launcher, no thread support; feature `mpi`).
+    #[error("MPI: {0}")]
+    MpiLaunch(String),
+
+    /// An MPI rank cannot evaluate, sent nonsense or fell silent (feature `mpi`). The run ends;
+    /// its last checkpoint stays valid.
+    #[error("MPI rank {rank} {message}")]
+    MpiRank {
+        /// The rank.
+        rank: usize,
+        /// What happened to it.
+        message: String,
+    },
 }
 
 /// Shorthand used throughout the crate.

@@ -26,6 +26,10 @@
 //!
 //! With `threads == 1` the worker lives on the calling thread, evaluates in
 //! index order and no thread is started (there is no barrier to balance).
+//!
+//! Under MPI (feature `mpi`, [`crate::mpi`]) the same batch is claimed from the same counter
+//! by this process's threads and, through the calling thread, by the other ranks: the order
+//! of hand-out is the same, results are placed by index just the same.
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -48,27 +52,53 @@ pub(crate) enum BatchOutcome {
     Stopped,
 }
 
-struct Batch {
-    id: u64,
-    positions: Vec<Vec<f64>>,
+pub(crate) struct Batch {
+    pub(crate) id: u64,
+    pub(crate) positions: Vec<Vec<f64>>,
     /// Each particle's personal best fitness ([`Objective::evaluate_against`]).
-    incumbents: Vec<f64>,
+    pub(crate) incumbents: Vec<f64>,
     /// Particle indices in hand-out order (longest expected evaluation first).
     order: Vec<usize>,
     /// Next slot of `order` to claim.
     next: AtomicUsize,
-    abandon: AtomicBool,
+    pub(crate) abandon: AtomicBool,
 }
 
-/// One evaluated particle, sent back by a worker thread.
-struct Reply {
-    batch: u64,
-    particle: usize,
+impl Batch {
+    /// Claims the next particle in hand-out order (for this process's threads or, under MPI,
+    /// for another rank), `None` once every particle is claimed.
+    pub(crate) fn claim(&self) -> Option<usize> {
+        let slot = self.next.fetch_add(1, Ordering::Relaxed);
+        self.order.get(slot).copied()
+    }
+
+    pub(crate) fn len(&self) -> usize {
+        self.positions.len()
+    }
+
+    /// A batch in index order.
+    #[cfg(all(test, feature = "mpi"))]
+    pub(crate) fn for_test(id: u64, positions: Vec<Vec<f64>>, incumbents: Vec<f64>) -> Self {
+        Batch {
+            id,
+            order: (0..positions.len()).collect(),
+            positions,
+            incumbents,
+            next: AtomicUsize::new(0),
+            abandon: AtomicBool::new(false),
+        }
+    }
+}
+
+/// One evaluated particle, sent back by a worker thread (or, under MPI, by another rank).
+pub(crate) struct Reply {
+    pub(crate) batch: u64,
+    pub(crate) particle: usize,
     /// The evaluation, or the panic message of `Objective::evaluate`.
-    evaluation: std::result::Result<Evaluation, String>,
+    pub(crate) evaluation: std::result::Result<Evaluation, String>,
     /// Wall time of the evaluation on the worker: the particle's expected cost
     /// in the next batch.
-    elapsed: Duration,
+    pub(crate) elapsed: Duration,
 }
 
 type StartReport = std::result::Result<(), OptimError>;
@@ -89,34 +119,32 @@ enum Mode<'a, O: Objective> {
         worker: O::Worker,
     },
     Threads {
-        batches: Vec<Sender<Arc<Batch>>>,
-        replies: Receiver<Reply>,
-        next_id: u64,
-        /// Wall time of each particle's last evaluation (zero: not measured yet).
-        last_cost: Vec<Duration>,
+        pool: ThreadPool,
+        schedule: Schedule,
+    },
+    /// This process's threads and the other MPI ranks, all claiming from one batch.
+    #[cfg(feature = "mpi")]
+    Mpi {
+        pool: ThreadPool,
+        schedule: Schedule,
+        cluster: &'a crate::mpi::Cluster,
     },
 }
 
-impl<'a, O: Objective> Evaluator<'a, O> {
-    /// Starts the workers and waits until each has created its `Worker`.
-    pub(crate) fn start<'scope>(
+/// The worker threads of this process, each holding its own `Objective::Worker`.
+pub(crate) struct ThreadPool {
+    batches: Vec<Sender<Arc<Batch>>>,
+    pub(crate) replies: Receiver<Reply>,
+}
+
+impl ThreadPool {
+    /// Starts `threads` workers and waits until each has created its `Worker`.
+    pub(crate) fn start<'scope, 'a: 'scope, O: Objective>(
         scope: &'scope Scope<'scope, '_>,
         objective: &'a O,
         threads: usize,
         stop: Option<&'a AtomicBool>,
-    ) -> Result<Self>
-    where
-        'a: 'scope,
-    {
-        if threads <= 1 {
-            let worker = create_worker(objective, 0)?;
-            return Ok(Evaluator {
-                mode: Mode::Inline { objective, worker },
-                stop,
-                busy: Duration::ZERO,
-                worst: objective.goal().worst(),
-            });
-        }
+    ) -> Result<Self> {
         let (reply_tx, replies) = mpsc::channel::<Reply>();
         let (ready_tx, ready_rx) = mpsc::channel::<StartReport>();
         let mut batches = Vec::with_capacity(threads);
@@ -145,12 +173,153 @@ impl<'a, O: Objective> Evaluator<'a, O> {
                 }
             }
         }
+        Ok(ThreadPool { batches, replies })
+    }
+
+    /// Hands `batch` to every thread; they claim its particles until none are left.
+    pub(crate) fn submit(&self, batch: &Arc<Batch>) -> Result<()> {
+        for tx in &self.batches {
+            tx.send(Arc::clone(batch)).map_err(|_| OptimError::EvaluationPanicked {
+                particle: usize::MAX,
+                message: "a worker thread has exited".into(),
+            })?;
+        }
+        Ok(())
+    }
+}
+
+/// What the hand-out order is made from: batch ids and each particle's last evaluation time.
+#[derive(Default)]
+pub(crate) struct Schedule {
+    next_id: u64,
+    /// Wall time of each particle's last evaluation (zero: not measured yet).
+    last_cost: Vec<Duration>,
+}
+
+impl Schedule {
+    /// The next batch, its particles in longest-first order.
+    pub(crate) fn batch(&mut self, positions: &[Vec<f64>], incumbents: Vec<f64>) -> Arc<Batch> {
+        self.next_id += 1;
+        if self.last_cost.len() != positions.len() {
+            self.last_cost = vec![Duration::ZERO; positions.len()];
+        }
+        Arc::new(Batch {
+            id: self.next_id,
+            positions: positions.to_vec(),
+            incumbents,
+            order: longest_first(&self.last_cost),
+            next: AtomicUsize::new(0),
+            abandon: AtomicBool::new(false),
+        })
+    }
+}
+
+/// One batch's evaluations, placed by particle index as they arrive in any order.
+pub(crate) struct Collector {
+    batch: Arc<Batch>,
+    results: Vec<Option<Evaluation>>,
+    remaining: usize,
+}
+
+impl Collector {
+    pub(crate) fn new(batch: &Arc<Batch>) -> Self {
+        Collector {
+            batch: Arc::clone(batch),
+            results: vec![None; batch.len()],
+            remaining: batch.len(),
+        }
+    }
+
+    pub(crate) fn done(&self) -> bool {
+        self.remaining == 0
+    }
+
+    /// Places `reply` (a late one of an abandoned batch is dropped); a panic abandons the
+    /// batch and is the error. `rank` names another MPI rank's reply in the panic message.
+    pub(crate) fn take(&mut self, reply: Reply, rank: Option<usize>, schedule: &mut Schedule, busy: &mut Duration) -> Result<()> {
+        if reply.batch != self.batch.id {
+            return Ok(());
+        }
+        let particle = reply.particle;
+        match reply.evaluation {
+            Ok(e) if particle < self.results.len() => {
+                schedule.last_cost[particle] = reply.elapsed;
+                *busy += reply.elapsed;
+                if self.results[particle].replace(e).is_none() {
+                    self.remaining -= 1;
+                }
+                Ok(())
+            }
+            Ok(_) => Err(OptimError::EvaluationPanicked {
+                particle,
+                message: format!("a reply for particle {particle} of a batch of {}", self.results.len()),
+            }),
+            Err(message) => {
+                self.batch.abandon.store(true, Ordering::Relaxed);
+                let message = match rank {
+                    Some(rank) => format!("on MPI rank {rank}: {message}"),
+                    None => message,
+                };
+                Err(OptimError::EvaluationPanicked { particle, message })
+            }
+        }
+    }
+
+    pub(crate) fn into_evaluations(self) -> Vec<Evaluation> {
+        self.results.into_iter().flatten().collect()
+    }
+}
+
+impl<'a, O: Objective> Evaluator<'a, O> {
+    /// Starts the workers and waits until each has created its `Worker`.
+    pub(crate) fn start<'scope>(
+        scope: &'scope Scope<'scope, '_>,
+        objective: &'a O,
+        threads: usize,
+        stop: Option<&'a AtomicBool>,
+    ) -> Result<Self>
+    where
+        'a: 'scope,
+    {
+        let mode = if threads <= 1 {
+            Mode::Inline {
+                objective,
+                worker: create_worker(objective, 0)?,
+            }
+        } else {
+            Mode::Threads {
+                pool: ThreadPool::start(scope, objective, threads, stop)?,
+                schedule: Schedule::default(),
+            }
+        };
         Ok(Evaluator {
-            mode: Mode::Threads {
-                batches,
-                replies,
-                next_id: 0,
-                last_cost: Vec::new(),
+            mode,
+            stop,
+            busy: Duration::ZERO,
+            worst: objective.goal().worst(),
+        })
+    }
+
+    /// Starts this rank's `threads` workers (at least one: the calling thread serves the
+    /// other ranks) and waits until every other rank of `cluster` has created its own.
+    #[cfg(feature = "mpi")]
+    pub(crate) fn start_mpi<'scope>(
+        scope: &'scope Scope<'scope, '_>,
+        objective: &'a O,
+        threads: usize,
+        stop: Option<&'a AtomicBool>,
+        cluster: &'a crate::mpi::Cluster,
+    ) -> Result<Self>
+    where
+        'a: 'scope,
+    {
+        let pool = ThreadPool::start(scope, objective, threads.max(1), stop)?;
+        cluster.await_ready()?;
+        Ok(Evaluator {
+            mode: Mode::Mpi {
+                pool,
+                schedule: Schedule::default(),
+                cluster,
             },
             stop,
             busy: Duration::ZERO,
@@ -194,55 +363,17 @@ impl<'a, O: Objective> Evaluator<'a, O> {
                 }
                 Ok(BatchOutcome::Done(out))
             }
-            Mode::Threads {
-                batches,
-                replies,
-                next_id,
-                last_cost,
-            } => {
-                *next_id += 1;
-                if last_cost.len() != positions.len() {
-                    *last_cost = vec![Duration::ZERO; positions.len()];
-                }
-                let batch = Arc::new(Batch {
-                    id: *next_id,
-                    positions: positions.to_vec(),
-                    incumbents: (0..positions.len()).map(incumbent).collect(),
-                    order: longest_first(last_cost),
-                    next: AtomicUsize::new(0),
-                    abandon: AtomicBool::new(false),
-                });
-                for tx in batches.iter() {
-                    tx.send(Arc::clone(&batch))
-                        .map_err(|_| OptimError::EvaluationPanicked {
-                            particle: usize::MAX,
-                            message: "a worker thread has exited".into(),
-                        })?;
-                }
-                let mut results: Vec<Option<Evaluation>> = vec![None; positions.len()];
-                let mut remaining = positions.len();
-                while remaining > 0 {
+            Mode::Threads { pool, schedule } => {
+                let batch = schedule.batch(positions, (0..positions.len()).map(incumbent).collect());
+                pool.submit(&batch)?;
+                let mut collector = Collector::new(&batch);
+                while !collector.done() {
                     if stop.is_some_and(|s| s.load(Ordering::Relaxed)) {
                         batch.abandon.store(true, Ordering::Relaxed);
                         return Ok(BatchOutcome::Stopped);
                     }
-                    match replies.recv_timeout(STOP_POLL) {
-                        Ok(reply) if reply.batch == batch.id => match reply.evaluation {
-                            Ok(e) => {
-                                let particle = reply.particle;
-                                last_cost[particle] = reply.elapsed;
-                                *busy += reply.elapsed;
-                                if results[particle].replace(e).is_none() {
-                                    remaining -= 1;
-                                }
-                            }
-                            Err(message) => {
-                                let particle = reply.particle;
-                                batch.abandon.store(true, Ordering::Relaxed);
-                                return Err(OptimError::EvaluationPanicked { particle, message });
-                            }
-                        },
-                        Ok(_) => {} // a late reply from an abandoned batch
+                    match pool.replies.recv_timeout(STOP_POLL) {
+                        Ok(reply) => collector.take(reply, None, schedule, busy)?,
                         Err(RecvTimeoutError::Timeout) => {}
                         Err(RecvTimeoutError::Disconnected) => {
                             return Err(OptimError::EvaluationPanicked {
@@ -252,7 +383,12 @@ impl<'a, O: Objective> Evaluator<'a, O> {
                         }
                     }
                 }
-                Ok(BatchOutcome::Done(results.into_iter().flatten().collect()))
+                Ok(BatchOutcome::Done(collector.into_evaluations()))
+            }
+            #[cfg(feature = "mpi")]
+            Mode::Mpi { pool, schedule, cluster } => {
+                let batch = schedule.batch(positions, (0..positions.len()).map(incumbent).collect());
+                cluster.evaluate(&batch, pool, schedule, stop, busy)
             }
         }
     }
@@ -266,7 +402,7 @@ fn longest_first(cost: &[Duration]) -> Vec<usize> {
     order
 }
 
-fn create_worker<O: Objective>(objective: &O, index: usize) -> Result<O::Worker> {
+pub(crate) fn create_worker<O: Objective>(objective: &O, index: usize) -> Result<O::Worker> {
     match catch_unwind(AssertUnwindSafe(|| objective.new_worker())) {
         Ok(Ok(worker)) => Ok(worker),
         Ok(Err(e)) => Err(OptimError::Worker {
@@ -310,8 +446,7 @@ fn worker_loop<O: Objective>(
             {
                 break;
             }
-            let slot = batch.next.fetch_add(1, Ordering::Relaxed);
-            let Some(&particle) = batch.order.get(slot) else {
+            let Some(particle) = batch.claim() else {
                 break;
             };
             // `order` is a permutation of the batch's particle indices.

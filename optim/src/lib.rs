@@ -27,7 +27,9 @@
 //!
 //! Layers: [`Objective`] (what to optimise, with per-thread workers) →
 //! [`Swarm`] or [`Cmaes`] (pure ask/tell state machines, behind [`Optimizer`]) → [`Runner`]
-//! (parallel evaluation, run directory, stop flag, progress).
+//! (parallel evaluation, run directory, stop flag, progress). With the Cargo feature `mpi`,
+//! [`mpi::Cluster`] spreads the evaluations over MPI ranks ([`Runner::mpi`]), bit for bit as
+//! on threads.
 //!
 //! # Example: an objective with a per-thread, `!Send` worker
 //!
@@ -68,6 +70,8 @@ mod config;
 mod error;
 mod evaluator;
 pub mod json_f64;
+#[cfg(feature = "mpi")]
+pub mod mpi;
 mod objective;
 mod optimizer;
 mod recorder;

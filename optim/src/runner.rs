@@ -132,6 +132,8 @@ pub struct Runner<'a, O: Objective> {
     progress: Option<ProgressHook<'a>>,
     parameters: Option<ParameterHook<'a>>,
     output: Option<Output>,
+    #[cfg(feature = "mpi")]
+    cluster: Option<&'a crate::mpi::Cluster>,
 }
 
 impl<'a, O: Objective> Runner<'a, O> {
@@ -218,6 +220,8 @@ impl<'a, O: Objective> Runner<'a, O> {
             progress: None,
             parameters: None,
             output: None,
+            #[cfg(feature = "mpi")]
+            cluster: None,
         }
     }
 
@@ -229,6 +233,15 @@ impl<'a, O: Objective> Runner<'a, O> {
         } else {
             threads
         };
+        self
+    }
+
+    /// Evaluates on every rank of `cluster` as well (this must be rank 0; the others run
+    /// [`crate::mpi::Cluster::serve`]), each with its own threads; this rank keeps `threads`
+    /// of its own (at least one). Does not change the result.
+    #[cfg(feature = "mpi")]
+    pub fn mpi(mut self, cluster: &'a crate::mpi::Cluster) -> Self {
+        self.cluster = Some(cluster);
         self
     }
 
@@ -313,7 +326,15 @@ impl<'a, O: Objective> Runner<'a, O> {
             let objective = self.objective;
             let threads = self.threads;
             let stop = self.stop;
+            #[cfg(feature = "mpi")]
+            let cluster = self.cluster;
             std::thread::scope(|scope| -> Result<RunStatus> {
+                #[cfg(feature = "mpi")]
+                let mut evaluator = match cluster {
+                    Some(cluster) => Evaluator::start_mpi(scope, objective, threads, stop, cluster)?,
+                    None => Evaluator::start(scope, objective, threads, stop)?,
+                };
+                #[cfg(not(feature = "mpi"))]
                 let mut evaluator = Evaluator::start(scope, objective, threads, stop)?;
                 let mut recorder = self
                     .output

@@ -1,0 +1,791 @@
+//! Evaluation over MPI ranks (Cargo feature `mpi`, the `mpi` crate over the system's MPI).
+//!
+//! Rank 0 runs the optimiser ([`crate::Runner::mpi`]); every other rank runs
+//! [`Cluster::serve`], a pool of its own worker threads, each with its own
+//! [`Objective::Worker`] (FMU instances are not `Send`, so nothing but positions and
+//! evaluations crosses a process). A batch is claimed from one counter in longest-first order
+//! (see [`crate::evaluator`]) by rank 0's threads and, through rank 0's calling thread, by the
+//! other ranks, which hold at most one candidate per thread; a rank gets the next candidate
+//! when it returns one. Results are placed by particle index, so the run is bit for bit the
+//! threaded run's, for any rank and thread count.
+//!
+//! Only the thread that initialised MPI calls it (`MPI_THREAD_FUNNELED`); it polls
+//! (`MPI_Improbe`) with short sleeps instead of blocking in MPI, whose blocking calls spin a
+//! core that the evaluations need.
+//!
+//! A dead rank: OpenMPI's `mpirun` aborts the whole job when a rank dies (tested: a rank
+//! killed with SIGKILL, then SIGTERM to the others within a second, SIGKILL after); its
+//! message names the rank. The run directory's files are replaced atomically, so the last
+//! checkpoint is intact and `--resume` continues from it. Where the launcher does not abort,
+//! rank 0 finds the rank silent: a rank that holds candidates sends a heartbeat every
+//! [`HEARTBEAT`], and one not heard from for the cluster's timeout ends the run with
+//! [`OptimError::MpiRank`] naming it; the caller must then [`Cluster::abort`] (a finalize
+//! would wait for the lost rank).
+//!
+//! Messages (tags below) are byte strings: integers and `f64` bit patterns, little endian.
+
+use std::cell::{Cell, RefCell};
+use std::collections::VecDeque;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::{self, RecvTimeoutError, TryRecvError};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use mpi::point_to_point::MatchedReceiveVec;
+use mpi::topology::SimpleCommunicator;
+use mpi::traits::*;
+use mpi::Tag;
+
+use crate::error::{OptimError, Result};
+use crate::evaluator::{create_worker, panic_message, Batch, BatchOutcome, Collector, Reply, Schedule, ThreadPool};
+use crate::objective::{Evaluation, Objective};
+
+/// How often a rank holding candidates reports that it is alive.
+pub const HEARTBEAT: Duration = Duration::from_secs(1);
+
+/// The default of how long rank 0 waits for a word from a rank that holds candidates.
+pub const DEFAULT_TIMEOUT: Duration = Duration::from_secs(60);
+
+/// Environment variables by which a process knows it was started by an MPI launcher:
+/// OpenMPI's mpirun, PMIx (OpenMPI, Slurm), PMI (MPICH's Hydra, Slurm's srun).
+const LAUNCHER_VARIABLES: [&str; 4] = ["OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"];
+
+/// Worker → rank 0: the rank's workers exist (or why not).
+const READY: Tag = 1;
+/// Rank 0 → worker: evaluate one candidate.
+const TASK: Tag = 2;
+/// Worker → rank 0: one evaluation.
+const RESULT: Tag = 3;
+/// Worker → rank 0: an evaluation panicked.
+const PANIC: Tag = 4;
+/// Worker → rank 0: still evaluating.
+const ALIVE: Tag = 5;
+/// Rank 0 → worker: no more candidates; end once the evaluations under way are done.
+const SHUTDOWN: Tag = 6;
+/// Worker → rank 0: the last message of the rank.
+const BYE: Tag = 7;
+
+/// The shortest and longest sleep of a polling loop with nothing to do: short while messages
+/// come (an evaluation takes milliseconds at least), longer when idle (a poll costs a few µs).
+const POLL_MIN: Duration = Duration::from_micros(20);
+const POLL_MAX: Duration = Duration::from_millis(1);
+
+/// MPI's world as this process sees it: initialised on creation, finalised on drop.
+pub struct Cluster {
+    world: SimpleCommunicator,
+    timeout: Duration,
+    /// Rank 0's view of each rank (index = rank; entry 0 unused).
+    ranks: RefCell<Vec<RankState>>,
+    /// Rank 0 has shut the other ranks down.
+    finished: Cell<bool>,
+    // Last: MPI_Finalize after everything else is dropped.
+    _universe: mpi::environment::Universe,
+}
+
+#[derive(Default)]
+struct RankState {
+    ready: Option<Ready>,
+    /// Candidates handed to the rank and not returned yet (of any batch).
+    in_flight: usize,
+    last_heard: Option<Instant>,
+    /// Why the rank cannot be used: it declined, or fell silent.
+    failed: Option<String>,
+    said_bye: bool,
+}
+
+struct Ready {
+    threads: usize,
+    host: String,
+    pid: u32,
+}
+
+impl Cluster {
+    /// Initialises MPI. Refused when no MPI launcher started this process (`mpirun`, `srun`):
+    /// MPI would run it as a singleton, which is never what `--mpi` means. `timeout`: how long
+    /// rank 0 waits for a word from a rank that holds candidates before it gives the rank up.
+    pub fn init(timeout: Duration) -> Result<Cluster> {
+        if !LAUNCHER_VARIABLES.iter().any(|v| std::env::var_os(v).is_some()) {
+            return Err(OptimError::MpiLaunch(format!(
+                "this process was not started by an MPI launcher (none of {} is set): run it as `mpirun -n N …` (or under srun)",
+                LAUNCHER_VARIABLES.join(", ")
+            )));
+        }
+        let Some((universe, threading)) = mpi::initialize_with_threading(mpi::Threading::Funneled) else {
+            return Err(OptimError::MpiLaunch("MPI is already initialised in this process".into()));
+        };
+        if threading == mpi::Threading::Single {
+            return Err(OptimError::MpiLaunch(
+                "this MPI library offers no thread support (MPI_THREAD_FUNNELED is needed: the evaluations run on threads)".into(),
+            ));
+        }
+        let world = universe.world();
+        let size = world.size() as usize;
+        let now = Instant::now();
+        let ranks = (0..size)
+            .map(|_| RankState {
+                last_heard: Some(now),
+                ..RankState::default()
+            })
+            .collect();
+        Ok(Cluster {
+            world,
+            timeout,
+            ranks: RefCell::new(ranks),
+            finished: Cell::new(false),
+            _universe: universe,
+        })
+    }
+
+    /// This process's rank (0 runs the optimiser).
+    pub fn rank(&self) -> usize {
+        self.world.rank() as usize
+    }
+
+    /// The number of ranks.
+    pub fn size(&self) -> usize {
+        self.world.size() as usize
+    }
+
+    /// Rank 0: hands `setup` (what the other ranks build their objective from) to every rank,
+    /// or `None` when rank 0 failed before it had one (it reports the error itself). A
+    /// collective call: every other rank must call [`Cluster::receive_setup`].
+    pub fn send_setup(&self, setup: Option<&[u8]>) {
+        let root = self.world.process_at_rank(0);
+        let mut length: i64 = setup.map_or(-1, |s| s.len() as i64);
+        root.broadcast_into(&mut length);
+        match setup {
+            Some(setup) => {
+                let mut bytes = setup.to_vec();
+                root.broadcast_into(&mut bytes[..]);
+            }
+            // The other ranks end on their own: nothing to shut down.
+            None => self.finished.set(true),
+        }
+    }
+
+    /// Ranks other than 0: rank 0's setup, `None` when rank 0 failed first (this rank then has
+    /// nothing to do and ends quietly).
+    pub fn receive_setup(&self) -> Option<Vec<u8>> {
+        let root = self.world.process_at_rank(0);
+        let mut length: i64 = 0;
+        root.broadcast_into(&mut length);
+        let length = usize::try_from(length).ok()?;
+        let mut bytes = vec![0u8; length];
+        root.broadcast_into(&mut bytes[..]);
+        Some(bytes)
+    }
+
+    /// Ends the job at once: every rank, with `code` (for a lost rank, which a finalize would
+    /// wait for).
+    pub fn abort(&self, code: i32) -> ! {
+        self.world.abort(code)
+    }
+
+    fn send(&self, rank: usize, tag: Tag, bytes: &[u8]) {
+        self.world.process_at_rank(rank as i32).send_with_tag(bytes, tag);
+    }
+
+    // ---- ranks other than 0 -------------------------------------------------------------
+
+    /// Ranks other than 0: evaluates what rank 0 hands out, on `threads` worker threads (0:
+    /// every core), until rank 0 ends the run. Each thread creates its own worker of
+    /// `objective`; a failure is reported to rank 0, which ends the run naming this rank.
+    pub fn serve<O: Objective>(&self, objective: &O, threads: usize) -> Result<()> {
+        let threads = if threads == 0 {
+            std::thread::available_parallelism().map_or(1, |n| n.get())
+        } else {
+            threads
+        };
+        std::thread::scope(|scope| -> Result<()> {
+            let (done_tx, done) = mpsc::channel::<Done>();
+            let (ready_tx, ready) = mpsc::channel::<Result<()>>();
+            let mut inboxes = Vec::with_capacity(threads);
+            for index in 0..threads {
+                let (task_tx, tasks) = mpsc::channel::<Task>();
+                inboxes.push(task_tx);
+                let (done_tx, ready_tx) = (done_tx.clone(), ready_tx.clone());
+                std::thread::Builder::new()
+                    .name(format!("mpi-worker-{index}"))
+                    .spawn_scoped(scope, move || rank_worker(objective, index, tasks, done_tx, ready_tx))
+                    .map_err(|e| OptimError::io(format!("<thread mpi-worker-{index}>"), e))?;
+            }
+            drop((done_tx, ready_tx));
+
+            // Waiting for the workers (FMUs are unpacked and loaded) is being alive.
+            let mut failure: Option<String> = None;
+            let mut started = 0;
+            while started < threads {
+                match ready.recv_timeout(HEARTBEAT) {
+                    Ok(report) => {
+                        started += 1;
+                        if let Err(e) = report {
+                            failure.get_or_insert_with(|| e.to_string());
+                        }
+                    }
+                    Err(RecvTimeoutError::Timeout) => self.send(0, ALIVE, &[]),
+                    Err(RecvTimeoutError::Disconnected) => {
+                        failure.get_or_insert_with(|| "a worker thread ended during start-up".into());
+                        break;
+                    }
+                }
+            }
+            match &failure {
+                None => self.send(0, READY, &encode_ready(threads)),
+                Some(why) => {
+                    let mut bytes = vec![1u8];
+                    bytes.extend_from_slice(why.as_bytes());
+                    self.send(0, READY, &bytes);
+                }
+            }
+            let mut free: Vec<usize> = if failure.is_none() { (0..threads).rev().collect() } else { Vec::new() };
+            let in_flight = self.serve_loop(&mut free, &inboxes, &done)?;
+            // Rank 0 waits for the bye; the evaluations under way end first (their results
+            // are dropped), with heartbeats meanwhile.
+            let mut left = in_flight;
+            while left > 0 {
+                match done.recv_timeout(HEARTBEAT) {
+                    Ok(_) => left -= 1,
+                    Err(RecvTimeoutError::Timeout) => self.send(0, ALIVE, &[]),
+                    Err(RecvTimeoutError::Disconnected) => break,
+                }
+            }
+            drop(inboxes);
+            Ok(())
+        })?;
+        self.send(0, BYE, &[]);
+        Ok(())
+    }
+
+    /// Ranks other than 0 that cannot evaluate (their objective failed to build): reports
+    /// `reason` to rank 0, which ends the run naming this rank, and waits for the end.
+    pub fn decline(&self, reason: &str) -> Result<()> {
+        let mut bytes = vec![1u8];
+        bytes.extend_from_slice(reason.as_bytes());
+        self.send(0, READY, &bytes);
+        let (done_tx, done) = mpsc::channel::<Done>();
+        let in_flight = self.serve_loop(&mut Vec::new(), &[], &done)?;
+        drop(done_tx);
+        debug_assert_eq!(in_flight, 0);
+        self.send(0, BYE, &[]);
+        Ok(())
+    }
+
+    /// Hands rank 0's candidates to free threads and their evaluations back until rank 0 says
+    /// the run is over; returns the evaluations still under way.
+    fn serve_loop(&self, free: &mut Vec<usize>, inboxes: &[mpsc::Sender<Task>], done: &mpsc::Receiver<Done>) -> Result<usize> {
+        let root = self.world.process_at_rank(0);
+        let mut backlog: VecDeque<Task> = VecDeque::new();
+        let mut in_flight = 0usize;
+        let mut last_sent = Instant::now();
+        let mut poll = POLL_MIN;
+        loop {
+            let mut active = false;
+            while let Some(probed) = root.immediate_matched_probe() {
+                active = true;
+                let (bytes, status) = probed.matched_receive_vec::<u8>();
+                match status.tag() {
+                    TASK => backlog.push_back(decode_task(&bytes).ok_or_else(|| malformed(0, "task"))?),
+                    SHUTDOWN => return Ok(in_flight),
+                    tag => return Err(malformed(0, &format!("message of tag {tag}"))),
+                }
+            }
+            // Rank 0 hands a rank at most one candidate per thread, so one is free.
+            while !backlog.is_empty() {
+                let Some(thread) = free.pop() else { break };
+                let Some(task) = backlog.pop_front() else { break };
+                inboxes[thread]
+                    .send(task)
+                    .map_err(|_| OptimError::EvaluationPanicked { particle: usize::MAX, message: "a worker thread has exited".into() })?;
+                in_flight += 1;
+            }
+            let mut finished: Vec<Done> = done.try_iter().collect();
+            if active || !finished.is_empty() {
+                poll = POLL_MIN;
+            } else {
+                match done.recv_timeout(poll) {
+                    Ok(f) => finished.push(f),
+                    Err(RecvTimeoutError::Timeout) => {}
+                    // No worker thread left (a rank that declined): nothing will come.
+                    Err(RecvTimeoutError::Disconnected) => std::thread::sleep(poll),
+                }
+                poll = (poll * 2).min(POLL_MAX);
+            }
+            for f in finished {
+                let (tag, bytes) = encode_done(&f);
+                self.send(0, tag, &bytes);
+                free.push(f.thread);
+                in_flight -= 1;
+                last_sent = Instant::now();
+            }
+            if in_flight > 0 && last_sent.elapsed() >= HEARTBEAT {
+                self.send(0, ALIVE, &[]);
+                last_sent = Instant::now();
+            }
+        }
+    }
+
+    // ---- rank 0 ---------------------------------------------------------------------------
+
+    /// Rank 0: waits until every other rank has created its workers; a rank that could not is
+    /// the error.
+    pub(crate) fn await_ready(&self) -> Result<()> {
+        let mut poll = POLL_MIN;
+        loop {
+            let waiting = {
+                let ranks = self.ranks.borrow();
+                if let Some((rank, why)) = ranks.iter().enumerate().skip(1).find_map(|(r, s)| s.failed.as_ref().map(|w| (r, w))) {
+                    return Err(OptimError::MpiRank { rank, message: why.clone() });
+                }
+                ranks.iter().skip(1).any(|s| s.ready.is_none())
+            };
+            if !waiting {
+                return Ok(());
+            }
+            if self.receive_any(None, None, None, None)? {
+                poll = POLL_MIN;
+            } else {
+                self.check_alive(true)?;
+                std::thread::sleep(poll);
+                poll = (poll * 2).min(POLL_MAX);
+            }
+        }
+    }
+
+    /// Rank 0: evaluates `batch` on this rank's `pool` and on every other rank.
+    pub(crate) fn evaluate(
+        &self,
+        batch: &Arc<Batch>,
+        pool: &ThreadPool,
+        schedule: &mut Schedule,
+        stop: Option<&AtomicBool>,
+        busy: &mut Duration,
+    ) -> Result<BatchOutcome> {
+        pool.submit(batch)?;
+        let mut collector = Collector::new(batch);
+        // Every rank's free threads, one candidate per rank in turn: the longest spread out.
+        loop {
+            let mut handed = false;
+            for rank in 1..self.size() {
+                handed |= self.hand_out(rank, batch, 1)?;
+            }
+            if !handed {
+                break;
+            }
+        }
+        let mut poll = POLL_MIN;
+        while !collector.done() {
+            if stop.is_some_and(|s| s.load(Ordering::Relaxed)) {
+                batch.abandon.store(true, Ordering::Relaxed);
+                return Ok(BatchOutcome::Stopped);
+            }
+            let mut active = false;
+            loop {
+                match pool.replies.try_recv() {
+                    Ok(reply) => {
+                        active = true;
+                        collector.take(reply, None, schedule, busy)?;
+                    }
+                    Err(TryRecvError::Empty) => break,
+                    Err(TryRecvError::Disconnected) => return Err(threads_gone()),
+                }
+            }
+            active |= self.receive_any(Some(batch), Some(&mut collector), Some(schedule), Some(busy))?;
+            self.check_alive(false)?;
+            if active {
+                poll = POLL_MIN;
+            } else {
+                match pool.replies.recv_timeout(poll) {
+                    Ok(reply) => collector.take(reply, None, schedule, busy)?,
+                    Err(RecvTimeoutError::Timeout) => {}
+                    Err(RecvTimeoutError::Disconnected) => return Err(threads_gone()),
+                }
+                poll = (poll * 2).min(POLL_MAX);
+            }
+        }
+        Ok(BatchOutcome::Done(collector.into_evaluations()))
+    }
+
+    /// Hands `rank` up to `most` candidates of `batch`, as many as it has free threads;
+    /// whether it handed any.
+    fn hand_out(&self, rank: usize, batch: &Batch, most: usize) -> Result<bool> {
+        let mut handed = 0;
+        while handed < most {
+            let free = {
+                let ranks = self.ranks.borrow();
+                let state = &ranks[rank];
+                state.failed.is_none() && state.ready.as_ref().is_some_and(|r| state.in_flight < r.threads)
+            };
+            if !free || batch.abandon.load(Ordering::Relaxed) {
+                break;
+            }
+            let Some(particle) = batch.claim() else { break };
+            self.send(rank, TASK, &encode_task(batch, particle));
+            let mut ranks = self.ranks.borrow_mut();
+            let state = &mut ranks[rank];
+            if state.in_flight == 0 {
+                // Idle until now: its silence counts from this hand-out.
+                state.last_heard = Some(Instant::now());
+            }
+            state.in_flight += 1;
+            handed += 1;
+        }
+        Ok(handed > 0)
+    }
+
+    /// Receives every message waiting from the other ranks; an evaluation of `batch` goes to
+    /// `collector` and frees a thread of its rank for the next candidate. Whether there was any.
+    fn receive_any(
+        &self,
+        batch: Option<&Batch>,
+        mut collector: Option<&mut Collector>,
+        mut schedule: Option<&mut Schedule>,
+        mut busy: Option<&mut Duration>,
+    ) -> Result<bool> {
+        let mut any = false;
+        while let Some(probed) = self.world.any_process().immediate_matched_probe() {
+            any = true;
+            let (bytes, status) = probed.matched_receive_vec::<u8>();
+            let rank = status.source_rank() as usize;
+            let tag = status.tag();
+            {
+                let mut ranks = self.ranks.borrow_mut();
+                let Some(state) = ranks.get_mut(rank) else { continue };
+                state.last_heard = Some(Instant::now());
+                match tag {
+                    READY => match decode_ready(&bytes) {
+                        Some(Ok(ready)) => state.ready = Some(ready),
+                        Some(Err(why)) => state.failed = Some(format!("cannot evaluate: {why}")),
+                        None => return Err(malformed(rank, "ready message")),
+                    },
+                    RESULT | PANIC => state.in_flight = state.in_flight.saturating_sub(1),
+                    ALIVE => {}
+                    BYE => state.said_bye = true,
+                    _ => return Err(malformed(rank, &format!("message of tag {tag}"))),
+                }
+            }
+            if tag == RESULT || tag == PANIC {
+                let reply = decode_reply(tag, &bytes).ok_or_else(|| malformed(rank, "evaluation"))?;
+                if let (Some(batch), Some(collector), Some(schedule), Some(busy)) =
+                    (batch, collector.as_deref_mut(), schedule.as_deref_mut(), busy.as_deref_mut())
+                {
+                    collector.take(reply, Some(rank), schedule, busy)?;
+                    self.hand_out(rank, batch, 1)?;
+                }
+            }
+        }
+        Ok(any)
+    }
+
+    /// A rank that holds candidates (or, while `starting`, has not reported) and has not been
+    /// heard from for the timeout is given up: the error names it.
+    fn check_alive(&self, starting: bool) -> Result<()> {
+        let mut ranks = self.ranks.borrow_mut();
+        for (rank, state) in ranks.iter_mut().enumerate().skip(1) {
+            let waiting = state.in_flight > 0 || (starting && state.ready.is_none() && state.failed.is_none());
+            let silent = state.last_heard.map_or(Duration::ZERO, |t| t.elapsed());
+            if waiting && state.failed.is_none() && silent > self.timeout {
+                let whom = state.ready.as_ref().map_or_else(String::new, |r| format!(" ({}, pid {})", r.host, r.pid));
+                let doing = if state.in_flight > 0 {
+                    format!("while evaluating {} candidate(s)", state.in_flight)
+                } else {
+                    "while starting".to_string()
+                };
+                let message = format!(
+                    "{whom} sent nothing for {:.0} s {doing}: it died, hangs or cannot be reached; the run stops at its last checkpoint",
+                    silent.as_secs_f64()
+                );
+                state.failed = Some(message.clone());
+                state.last_heard = None;
+                return Err(OptimError::MpiRank { rank, message: message.trim_start().to_string() });
+            }
+        }
+        Ok(())
+    }
+
+    /// Rank 0: tells every other rank that the run is over and waits for each to confirm (its
+    /// evaluations under way finish first). Call it once the run returns (the drop does it
+    /// otherwise). An error names a rank that is lost: then [`Cluster::abort`], as a finalize
+    /// would wait for it.
+    pub fn finish(&self) -> Result<()> {
+        if self.rank() != 0 || self.finished.replace(true) {
+            return Ok(());
+        }
+        let live: Vec<usize> = {
+            let ranks = self.ranks.borrow();
+            (1..self.size()).filter(|&r| ranks[r].last_heard.is_some()).collect()
+        };
+        for &rank in &live {
+            let mut ranks = self.ranks.borrow_mut();
+            // Silence counts from the shutdown: the rank may have been idle for long.
+            ranks[rank].last_heard = Some(Instant::now());
+            drop(ranks);
+            self.send(rank, SHUTDOWN, &[]);
+        }
+        let mut poll = POLL_MIN;
+        loop {
+            let lost = {
+                let ranks = self.ranks.borrow();
+                (1..self.size()).find(|&r| ranks[r].last_heard.is_none())
+            };
+            let pending: Vec<usize> = {
+                let ranks = self.ranks.borrow();
+                live.iter().copied().filter(|&r| !ranks[r].said_bye && ranks[r].last_heard.is_some()).collect()
+            };
+            if pending.is_empty() {
+                return match lost {
+                    None => Ok(()),
+                    Some(rank) => Err(OptimError::MpiRank {
+                        rank,
+                        message: self.ranks.borrow()[rank].failed.clone().unwrap_or_else(|| "lost".into()),
+                    }),
+                };
+            }
+            if self.receive_any(None, None, None, None)? {
+                poll = POLL_MIN;
+                continue;
+            }
+            for rank in pending {
+                let mut ranks = self.ranks.borrow_mut();
+                let state = &mut ranks[rank];
+                if state.last_heard.is_some_and(|t| t.elapsed() > self.timeout) {
+                    state.failed = Some(format!("sent nothing for {:.0} s after the end of the run", self.timeout.as_secs_f64()));
+                    state.last_heard = None;
+                }
+            }
+            std::thread::sleep(poll);
+            poll = (poll * 2).min(POLL_MAX);
+        }
+    }
+}
+
+impl Drop for Cluster {
+    /// Rank 0 shuts the other ranks down before MPI is finalised; with a rank lost, the job is
+    /// aborted instead (a finalize would wait for it forever).
+    fn drop(&mut self) {
+        if self.rank() == 0 && !self.finished.get() && self.finish().is_err() {
+            self.abort(1);
+        }
+    }
+}
+
+fn threads_gone() -> OptimError {
+    OptimError::EvaluationPanicked {
+        particle: usize::MAX,
+        message: "all worker threads have exited".into(),
+    }
+}
+
+fn malformed(rank: usize, what: &str) -> OptimError {
+    OptimError::MpiRank {
+        rank,
+        message: format!("sent a malformed {what} (are all ranks the same build?)"),
+    }
+}
+
+/// One candidate on a worker rank.
+struct Task {
+    batch: u64,
+    particle: usize,
+    incumbent: f64,
+    position: Vec<f64>,
+}
+
+/// One evaluation on a worker rank, with the thread that is free again.
+struct Done {
+    thread: usize,
+    batch: u64,
+    particle: usize,
+    evaluation: std::result::Result<Evaluation, String>,
+    elapsed: Duration,
+}
+
+/// A worker thread of a rank other than 0: its own worker, one candidate at a time.
+fn rank_worker<O: Objective>(
+    objective: &O,
+    index: usize,
+    tasks: mpsc::Receiver<Task>,
+    done: mpsc::Sender<Done>,
+    ready: mpsc::Sender<Result<()>>,
+) {
+    let mut worker = match create_worker(objective, index) {
+        Ok(worker) => {
+            let _ = ready.send(Ok(()));
+            worker
+        }
+        Err(e) => {
+            let _ = ready.send(Err(e));
+            return;
+        }
+    };
+    drop(ready);
+    while let Ok(task) = tasks.recv() {
+        let started = Instant::now();
+        let evaluation = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            objective.evaluate_against(&mut worker, &task.position, task.incumbent)
+        }))
+        .map_err(|payload| panic_message(payload.as_ref()));
+        let finished = Done {
+            thread: index,
+            batch: task.batch,
+            particle: task.particle,
+            evaluation,
+            elapsed: started.elapsed(),
+        };
+        if done.send(finished).is_err() {
+            return;
+        }
+    }
+}
+
+// ---- encoding -------------------------------------------------------------------------------
+
+fn put_u64(bytes: &mut Vec<u8>, v: u64) {
+    bytes.extend_from_slice(&v.to_le_bytes());
+}
+
+fn put_f64(bytes: &mut Vec<u8>, v: f64) {
+    put_u64(bytes, v.to_bits());
+}
+
+/// Reads what `put_*` wrote; `None` past the end.
+struct Reader<'b>(&'b [u8]);
+
+impl Reader<'_> {
+    fn u64(&mut self) -> Option<u64> {
+        let (head, rest) = self.0.split_first_chunk::<8>()?;
+        self.0 = rest;
+        Some(u64::from_le_bytes(*head))
+    }
+
+    fn f64(&mut self) -> Option<f64> {
+        self.u64().map(f64::from_bits)
+    }
+
+    fn f64s(&mut self) -> Option<Vec<f64>> {
+        if self.0.len() % 8 != 0 {
+            return None;
+        }
+        let mut out = Vec::with_capacity(self.0.len() / 8);
+        while !self.0.is_empty() {
+            out.push(self.f64()?);
+        }
+        Some(out)
+    }
+}
+
+fn encode_ready(threads: usize) -> Vec<u8> {
+    let mut bytes = vec![0u8];
+    put_u64(&mut bytes, threads as u64);
+    put_u64(&mut bytes, u64::from(std::process::id()));
+    bytes.extend_from_slice(host_name().as_bytes());
+    bytes
+}
+
+fn decode_ready(bytes: &[u8]) -> Option<std::result::Result<Ready, String>> {
+    let (&status, rest) = bytes.split_first()?;
+    if status != 0 {
+        return Some(Err(String::from_utf8_lossy(rest).into_owned()));
+    }
+    let mut reader = Reader(rest);
+    let threads = usize::try_from(reader.u64()?).ok().filter(|&t| t > 0)?;
+    let pid = u32::try_from(reader.u64()?).ok()?;
+    let host = String::from_utf8_lossy(reader.0).into_owned();
+    Some(Ok(Ready { threads, host, pid }))
+}
+
+fn encode_task(batch: &Batch, particle: usize) -> Vec<u8> {
+    let position = &batch.positions[particle];
+    let mut bytes = Vec::with_capacity(24 + 8 * position.len());
+    put_u64(&mut bytes, batch.id);
+    put_u64(&mut bytes, particle as u64);
+    put_f64(&mut bytes, batch.incumbents[particle]);
+    for &x in position {
+        put_f64(&mut bytes, x);
+    }
+    bytes
+}
+
+fn decode_task(bytes: &[u8]) -> Option<Task> {
+    let mut reader = Reader(bytes);
+    Some(Task {
+        batch: reader.u64()?,
+        particle: usize::try_from(reader.u64()?).ok()?,
+        incumbent: reader.f64()?,
+        position: reader.f64s()?,
+    })
+}
+
+fn encode_done(done: &Done) -> (Tag, Vec<u8>) {
+    let mut bytes = Vec::new();
+    put_u64(&mut bytes, done.batch);
+    put_u64(&mut bytes, done.particle as u64);
+    put_u64(&mut bytes, u64::try_from(done.elapsed.as_nanos()).unwrap_or(u64::MAX));
+    match &done.evaluation {
+        Ok(e) => {
+            put_f64(&mut bytes, e.fitness);
+            for &m in &e.metrics {
+                put_f64(&mut bytes, m);
+            }
+            (RESULT, bytes)
+        }
+        Err(message) => {
+            bytes.extend_from_slice(message.as_bytes());
+            (PANIC, bytes)
+        }
+    }
+}
+
+fn decode_reply(tag: Tag, bytes: &[u8]) -> Option<Reply> {
+    let mut reader = Reader(bytes);
+    let batch = reader.u64()?;
+    let particle = usize::try_from(reader.u64()?).ok()?;
+    let elapsed = Duration::from_nanos(reader.u64()?);
+    let evaluation = if tag == RESULT {
+        let fitness = reader.f64()?;
+        Ok(Evaluation::new(fitness, reader.f64s()?))
+    } else {
+        Err(String::from_utf8_lossy(reader.0).into_owned())
+    };
+    Some(Reply { batch, particle, evaluation, elapsed })
+}
+
+/// This machine's name, for messages about a rank (`/proc`, else `HOSTNAME`, else unknown).
+fn host_name() -> String {
+    std::fs::read_to_string("/proc/sys/kernel/hostname")
+        .map(|s| s.trim().to_string())
+        .ok()
+        .or_else(|| std::env::var("HOSTNAME").ok())
+        .unwrap_or_else(|| "unknown host".into())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn messages_round_trip_bit_for_bit() {
+        let batch = Batch::for_test(7, vec![vec![0.1, f64::NAN, -0.0], vec![1e-300, 2.5, f64::INFINITY]], vec![f64::NEG_INFINITY, 3.25]);
+        let task = decode_task(&encode_task(&batch, 1)).expect("task");
+        assert_eq!((task.batch, task.particle, task.incumbent), (7, 1, 3.25));
+        assert_eq!(task.position.iter().map(|x| x.to_bits()).collect::<Vec<_>>(), batch.positions[1].iter().map(|x| x.to_bits()).collect::<Vec<_>>());
+        let done = Done {
+            thread: 3,
+            batch: 7,
+            particle: 1,
+            evaluation: Ok(Evaluation::new(f64::NAN, vec![1.5, -0.0])),
+            elapsed: Duration::from_micros(1234),
+        };
+        let (tag, bytes) = encode_done(&done);
+        let reply = decode_reply(tag, &bytes).expect("reply");
+        assert_eq!((reply.batch, reply.particle, reply.elapsed), (7, 1, Duration::from_micros(1234)));
+        let e = reply.evaluation.expect("an evaluation");
+        assert!(e.fitness.is_nan());
+        assert_eq!(e.metrics.iter().map(|m| m.to_bits()).collect::<Vec<_>>(), vec![1.5f64.to_bits(), (-0.0f64).to_bits()]);
+        let (tag, bytes) = encode_done(&Done { evaluation: Err("boom".into()), ..done });
+        assert_eq!(decode_reply(tag, &bytes).expect("reply").evaluation, Err("boom".to_string()));
+        assert!(decode_task(&[1, 2, 3]).is_none());
+        let ready = decode_ready(&encode_ready(4)).expect("ready").expect("ok");
+        assert_eq!((ready.threads, ready.pid), (4, std::process::id()));
+        assert_eq!(decode_ready(b"\x01no FMUs").expect("ready").err(), Some("no FMUs".to_string()));
+    }
+}
