@@ -47,6 +47,11 @@ pub struct ExoParams {
 }
 
 impl ExoParams {
+    /// The whole exoskeleton's mass (kg): the pelvis part and both legs' parts.
+    pub fn total_mass(&self) -> f64 {
+        self.pelvis.mass + 2.0 * (self.thigh.mass + self.shank.mass + self.foot.mass)
+    }
+
     /// Whether no leg part has mass or inertia: the leg constants then stay today's.
     pub fn legs_are_massless(&self) -> bool {
         self.thigh.is_none() && self.shank.is_none() && self.foot.is_none()

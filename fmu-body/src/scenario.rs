@@ -100,12 +100,14 @@ pub fn standing_body(params: BodyParams) -> Scenario {
 }
 
 /// Hip-centre height (m) at which both feet, flat (ankle = −hip), have their sole at the depth
-/// where four points carry the weight, `k·δ³ = m·g/4`, with both hips at ±`hip` and the knees
-/// straight: `ground − δ − heel_y + (thigh + shank)·cos(hip)`.
+/// where four points carry the weight, `k·δ³ = m·g/4` (m the body's and the exoskeleton's
+/// mass), with both hips at ±`hip` and the knees straight:
+/// `ground − δ − heel_y + (thigh + shank)·cos(hip)`.
 pub fn standing_pelvis_height(params: &BodyParams, hip: f64) -> f64 {
     let s = &params.segments;
-    let weight =
-        params.gravity * (s.trunk.mass + 2.0 * (s.thigh.mass + s.shank.mass + s.foot.mass));
+    // A massless exoskeleton adds 0.0: the same weight, bit for bit.
+    let weight = params.gravity
+        * (s.trunk.mass + 2.0 * (s.thigh.mass + s.shank.mass + s.foot.mass) + params.exo.total_mass());
     let depth = (weight / 4.0 / params.contact.stiffness).cbrt();
     params.ground_height - depth - s.foot.heel_y + (s.thigh.length + s.shank.length) * hip.cos()
 }

@@ -144,14 +144,24 @@ impl Subject {
         Ok(())
     }
 
-    /// The segments of this subject as the body derives them (`subject.height`/`mass` through
-    /// Winter's proportions, then every segment value the subject sets explicitly), or `None`
-    /// when it changes none of them (the default body). The exoskeleton's weight is left out of
-    /// the standing depth it gives (a fraction of a millimetre of contact depth).
+    /// The segments and exoskeleton parts of this subject as the body derives them
+    /// (`subject.height`/`mass` through Winter's proportions, then every segment value and
+    /// `exo.*` value the subject sets explicitly), or `None` when it changes none of them (the
+    /// default body). Its standing depth carries the exoskeleton's weight too.
     pub fn body_params(&self) -> Result<Option<fmu_body::BodyParams>, String> {
         use fmu_body::subject::{Subject as Size, DERIVED_NAMES, REFERENCE_HEIGHT, REFERENCE_MASS};
         let sets = |name: &str| self.body.contains_key(name);
-        if !(sets("subject.height") || sets("subject.mass") || DERIVED_NAMES.iter().any(|n| sets(n))) {
+        let mut exo = fmu_body::exo::ExoParams::default();
+        let mut sets_exo = false;
+        for (part, segment) in [("pelvis", &mut exo.pelvis), ("thigh", &mut exo.thigh), ("shank", &mut exo.shank), ("foot", &mut exo.foot)] {
+            for (field, slot) in [("mass", &mut segment.mass), ("com_x", &mut segment.com_x), ("com_y", &mut segment.com_y), ("inertia", &mut segment.inertia)] {
+                if let Some(&value) = self.body.get(&format!("exo.{part}.{field}")) {
+                    *slot = value;
+                    sets_exo = true;
+                }
+            }
+        }
+        if !(sets("subject.height") || sets("subject.mass") || sets_exo || DERIVED_NAMES.iter().any(|n| sets(n))) {
             return Ok(None);
         }
         let height = self.body.get("subject.height").copied().unwrap_or(REFERENCE_HEIGHT);
@@ -165,6 +175,7 @@ impl Subject {
         Ok(Some(fmu_body::BodyParams {
             segments: derived.segments,
             passive: derived.passive,
+            exo,
             ..fmu_body::BodyParams::default()
         }))
     }
@@ -279,8 +290,8 @@ mod tests {
         assert!(subject.apply(&mut description).expect_err("no such body").to_string().contains("\"nobody\""));
     }
 
-    /// A taller subject stands with its pelvis higher by its longer legs; a subject that sets
-    /// no segment (an exoskeleton alone) keeps the default standing height.
+    /// A taller subject stands with its pelvis higher by its longer legs; an exoskeleton alone
+    /// sinks the feet by the extra contact depth its weight gives, k·δ³ = m·g/4.
     #[test]
     fn the_walking_start_stands_on_the_subjects_legs() {
         let standing = |text: &str| {
@@ -292,7 +303,11 @@ mod tests {
         let (default, same) = standing("height = 1.8\nmass = 75\n");
         assert_eq!(same.to_bits(), default.to_bits(), "the default subject stands as before, bit for bit");
         let (_, exo_only) = standing("exoskeleton = \"indego\"\n");
-        assert_eq!(exo_only, default);
+        let p = fmu_body::BodyParams::default();
+        let depth = |extra: f64| (p.gravity * (75.0 + extra) / 4.0 / p.contact.stiffness).cbrt();
+        let sink = depth(12.0) - depth(0.0);
+        assert!(sink > 1e-5 && sink < 1e-3, "a fraction of a millimetre: {sink}");
+        assert!((default - exo_only - sink).abs() < 1e-12, "{exo_only} vs {default} - {sink}");
         let (_, tall) = standing("height = 1.98\n");
         // Same mass, same contact depth: the legs and the heel below the ankle 10 % longer.
         let s = fmu_body::BodyParams::default().segments;
