@@ -1162,3 +1162,99 @@ mod tests {
         assert!(refused > 1000 && refused < 19_000, "both outcomes drawn often: {refused} refused");
     }
 }
+
+#[cfg(test)]
+mod set_hook_tests {
+    //! [`Variable::on_set`]: the hook runs after every accepted write of its variable, with the
+    //! new value in place, inside and outside a block of adjacent fields; never on a refused
+    //! set, never for other variables.
+
+    use super::*;
+    use crate::field;
+    use crate::variables::Causality::*;
+    use crate::variables::Variability::*;
+    use std::sync::OnceLock;
+
+    #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+    #[repr(C)]
+    struct Hooked {
+        /// Adjacent fields a, b, c: a block set of all three covers b's hook.
+        abc: [f64; 3],
+        count: i32,
+        /// What the hooks saw: the value of b (or of `count`) when they ran.
+        seen: Vec<f64>,
+    }
+
+    impl FmuModel for Hooked {
+        const MODEL_IDENTIFIER: &'static str = "hooked";
+        const MODEL_NAME: &'static str = "hooked";
+        const DESCRIPTION: &'static str = "test model of the set hook";
+
+        fn variables() -> &'static [Variable<Self>] {
+            static TABLE: OnceLock<Vec<Variable<Hooked>>> = OnceLock::new();
+            TABLE.get_or_init(|| {
+                vec![
+                    Variable::real_field("a", Parameter, Fixed, field!(Hooked, abc[0])),
+                    Variable::real_field("b", Parameter, Fixed, field!(Hooked, abc[1])).range(-10.0, 10.0).on_set(|m: &mut Hooked| {
+                        let b = m.abc[1];
+                        m.seen.push(b)
+                    }),
+                    Variable::real_field("c", Parameter, Fixed, field!(Hooked, abc[2])),
+                    Variable::integer("count", Parameter, Fixed, |m: &mut Hooked| &mut m.count).on_set(|m: &mut Hooked| {
+                        let count = f64::from(m.count);
+                        m.seen.push(1000.0 + count)
+                    }),
+                ]
+            })
+        }
+
+        fn new() -> Self {
+            Hooked { abc: [0.0; 3], count: 0, seen: Vec::new() }
+        }
+
+        fn initialize(&mut self, _start_time: f64) -> Result<(), ModelError> {
+            Ok(())
+        }
+
+        fn update_outputs(&mut self) {}
+
+        fn do_step(&mut self, _current_time: f64, _step_size: f64) -> Result<(), ModelError> {
+            Ok(())
+        }
+    }
+
+    fn instance() -> Instance<Hooked> {
+        let api = Api { names: &FMI2_NAMES, numbering: crate::model_description::Numbering::FMI2 };
+        Instance::new("hooked", crate::guid::<Hooked>(), Logger::None, api, false)
+    }
+
+    #[test]
+    fn the_hook_runs_after_each_accepted_write_of_its_variable_only() {
+        let mut fmu = instance();
+        // A block of a, b, c: b's hook runs once, after b holds its new value.
+        assert_eq!(fmu.set_real(&[0, 1, 2], &[1.0, 2.0, 3.0]), fmi2Status::fmi2OK);
+        assert_eq!((fmu.model.abc, fmu.model.seen.clone()), ([1.0, 2.0, 3.0], vec![2.0]));
+        // Other variables alone: no hook.
+        assert_eq!(fmu.set_real(&[0, 2], &[4.0, 5.0]), fmi2Status::fmi2OK);
+        assert_eq!(fmu.model.seen, vec![2.0]);
+        // b twice in one call: twice, each with its own value.
+        assert_eq!(fmu.set_real(&[1, 1], &[6.0, 7.0]), fmi2Status::fmi2OK);
+        assert_eq!(fmu.model.seen, vec![2.0, 6.0, 7.0]);
+        // Refused (out of b's range, or with an unknown reference): nothing written, no hook.
+        let before = fmu.model.clone();
+        assert_eq!(fmu.set_real(&[0, 1], &[8.0, 11.0]), fmi2Status::fmi2Error);
+        assert_eq!(fmu.set_real(&[1, 9], &[1.0, 1.0]), fmi2Status::fmi2Error);
+        assert_eq!(fmu.model, before);
+        // An Integer's hook, through fmi2SetInteger.
+        assert_eq!(fmu.set_integer(&[0], &[3]), fmi2Status::fmi2OK);
+        assert_eq!(fmu.model.seen, vec![2.0, 6.0, 7.0, 1003.0]);
+    }
+
+    #[test]
+    fn the_native_runner_runs_the_hook_too() {
+        let mut model = Hooked::new();
+        crate::native::set_by_name(&mut model, "b", 4.5).expect("set");
+        crate::native::set_by_name(&mut model, "a", 1.0).expect("set");
+        assert_eq!(model.seen, vec![4.5]);
+    }
+}

@@ -95,7 +95,7 @@ impl<M: FmuModel> NativeRun<M> {
     }
 }
 
-fn set_by_name<M: FmuModel>(model: &mut M, name: &str, value: f64) -> Result<(), NativeError> {
+pub(crate) fn set_by_name<M: FmuModel>(model: &mut M, name: &str, value: f64) -> Result<(), NativeError> {
     let variable = M::variables()
         .iter()
         .find(|v| v.name == name)
