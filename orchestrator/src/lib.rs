@@ -11,11 +11,13 @@
 //!   ([`walking::monolithic`]), or with the cores called directly ([`walking::direct`], the
 //!   benchmark's baseline); its stop rules and fitness ([`walking::scoring`]) and the
 //!   optimiser's objective ([`walking::objective`]).
-//! * [`gait`]: heel strikes, a steady gait cycle and its correlation with Winter's;
+//! * [`gait`]: heel strikes, a steady gait cycle and its correlation with Winter's, the
+//!   ground force, and the drives' torque-speed envelopes ([`gait::torque_speed`]);
 //!   [`plots`] and [`scenarios`]: the figures and SPEC 5's validation runs; [`report`]: what
 //!   an optimisation leaves to read (`fitness.png`, the best gait's replay and summary).
 //! * [`commands`]: the CLI, one module per subcommand (`simulate`, `check`, `export-ssp`,
-//!   `inspect`, `scenario`, `optimize`, `bench-optimize`), each a thin layer over these.
+//!   `inspect`, `scenario`, `optimize`, `robustness`, `torque-speed`, `bench-optimize`), each a
+//!   thin layer over these; [`subject`]: who walks, in which exoskeleton (`--subject`).
 
 // Errors carry the file, instance and variable they are about; they are returned once per
 // run (never per communication step, where `SlaveError` is small), so their size is no cost.

@@ -137,9 +137,10 @@ pub(crate) fn print_gait(g: &crate::gait::GaitSummary) {
     println!("effort per joint (peak/mean |τ|, peak speed): {}", effort.join(", "));
     for t in &g.torque_speed {
         println!(
-            "  {} drive (both legs, after start-up): peak {:.0} N·m, RMS {:.0} N·m, {:.1} rad/s (99 % of the time under {:.0} N·m, {:.1} rad/s), power {:.0} W / braking {:.0} W",
+            "  {} drive (both legs, after start-up): peak {:.0} N·m, mean {:.0} N·m, RMS {:.0} N·m, {:.1} rad/s (99 % of the time under {:.0} N·m, {:.1} rad/s), power {:.0} W / braking {:.0} W",
             t.joint,
             t.peak_abs_torque_nm,
+            t.mean_abs_torque_nm,
             t.rms_torque_nm,
             t.peak_speed_rad_per_s,
             t.p99_abs_torque_nm,

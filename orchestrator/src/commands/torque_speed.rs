@@ -97,24 +97,25 @@ pub fn run(args: TorqueSpeedArgs) -> Result<(), Error> {
     }
     let runs: Vec<Run> = args.runs.iter().enumerate().map(|(i, path)| read_run(path, args.label.get(i))).collect::<Result<_, _>>()?;
     let mut csv = String::from(
-        "run,total_mass_kg,speed_after_startup_mps,effort_Nms,joint,peak_abs_torque_Nm,rms_torque_Nm,peak_speed_rad_per_s,p99_abs_torque_Nm,p99_speed_rad_per_s,peak_power_W,peak_braking_power_W,braking_fraction\n",
+        "run,total_mass_kg,speed_after_startup_mps,effort_Nms,joint,peak_abs_torque_Nm,mean_abs_torque_Nm,rms_torque_Nm,peak_speed_rad_per_s,p99_abs_torque_Nm,p99_speed_rad_per_s,peak_power_W,peak_braking_power_W,braking_fraction\n",
     );
     println!(
-        "{:<24} {:>8} {:>7} {:>7}  {:<6} {:>6} {:>6} {:>7} {:>6} {:>7} {:>6} {:>7}",
-        "run", "mass kg", "v m/s", "E N·m·s", "joint", "peak", "RMS", "ω rad/s", "p99 τ", "p99 ω", "P W", "brake W"
+        "{:<24} {:>8} {:>7} {:>7}  {:<6} {:>6} {:>6} {:>6} {:>7} {:>6} {:>7} {:>6} {:>7}",
+        "run", "mass kg", "v m/s", "E N·m·s", "joint", "peak", "mean", "RMS", "ω rad/s", "p99 τ", "p99 ω", "P W", "brake W"
     );
     for run in &runs {
         let m = &run.summary.metrics;
         let effort = m.effort();
         for t in &run.summary.gait.torque_speed {
             println!(
-                "{:<24} {:>8.1} {:>7.3} {:>7.2}  {:<6} {:>6.0} {:>6.0} {:>7.1} {:>6.0} {:>7.1} {:>6.0} {:>7.0}",
+                "{:<24} {:>8.1} {:>7.3} {:>7.2}  {:<6} {:>6.0} {:>6.0} {:>6.0} {:>7.1} {:>6.0} {:>7.1} {:>6.0} {:>7.0}",
                 run.label,
                 m.body_mass,
                 run.summary.gait.speed_after_startup_mps,
                 effort,
                 t.joint,
                 t.peak_abs_torque_nm,
+                t.mean_abs_torque_nm,
                 t.rms_torque_nm,
                 t.peak_speed_rad_per_s,
                 t.p99_abs_torque_nm,
@@ -123,13 +124,14 @@ pub fn run(args: TorqueSpeedArgs) -> Result<(), Error> {
                 t.peak_braking_power_w
             );
             csv.push_str(&format!(
-                "{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
                 csv_field(&run.label),
                 m.body_mass,
                 run.summary.gait.speed_after_startup_mps,
                 effort,
                 t.joint,
                 t.peak_abs_torque_nm,
+                t.mean_abs_torque_nm,
                 t.rms_torque_nm,
                 t.peak_speed_rad_per_s,
                 t.p99_abs_torque_nm,

@@ -11,7 +11,7 @@
 //!   (the Pareto front of (|θ̇|, |τ|)), in increasing speed and so decreasing torque. The torque
 //!   needed at speed w or faster is the torque of the first corner at or above w: a motor
 //!   whose curve lies on or above this staircase covers every sample;
-//! * peak |τ|, RMS τ, peak |θ̇|, peak mechanical power max τ·θ̇ (motoring) and min τ·θ̇
+//! * peak |τ|, mean |τ|, RMS τ, peak |θ̇|, peak mechanical power max τ·θ̇ (motoring) and min τ·θ̇
 //!   (braking: the joint drives the motor);
 //! * the 99th percentiles of |τ| and |θ̇| over time: the same figures without the brief
 //!   transients (a foot slap at heel strike turns the ankle at tens of rad/s for milliseconds,
@@ -43,6 +43,9 @@ pub struct TorqueSpeed {
     pub to_s: f64,
     #[serde(rename = "peak_abs_torque_Nm")]
     pub peak_abs_torque_nm: f64,
+    /// ∫|τ| dt / T over both legs.
+    #[serde(rename = "mean_abs_torque_Nm")]
+    pub mean_abs_torque_nm: f64,
     /// √(∫τ² dt / T) over both legs.
     #[serde(rename = "rms_torque_Nm")]
     pub rms_torque_nm: f64,
@@ -107,6 +110,7 @@ pub fn torque_speed(time: &[f64], torques: &[Vec<f64>; 6], velocities: &[Vec<f64
             let fold = |f: fn(f64, f64) -> f64, start: f64, value: fn(&(f64, f64, f64)) -> f64| {
                 samples.iter().map(value).fold(start, f)
             };
+            let absolute: f64 = samples.iter().map(|&(w, tau, _)| w * tau.abs()).sum();
             let squared: f64 = samples.iter().map(|&(w, tau, _)| w * tau * tau).sum();
             let braking: f64 = samples.iter().filter(|s| s.1 * s.2 < 0.0).map(|s| s.0).sum();
             let points: Vec<(f64, f64, f64)> = samples.iter().map(|&(w, tau, speed)| (w, speed.abs(), tau.abs())).collect();
@@ -115,6 +119,7 @@ pub fn torque_speed(time: &[f64], torques: &[Vec<f64>; 6], velocities: &[Vec<f64
                 from_s: from,
                 to_s: to,
                 peak_abs_torque_nm: fold(f64::max, 0.0, |s| s.1.abs()),
+                mean_abs_torque_nm: absolute / total,
                 rms_torque_nm: (squared / total).sqrt(),
                 peak_speed_rad_per_s: fold(f64::max, 0.0, |s| s.2.abs()),
                 peak_power_w: fold(f64::max, 0.0, |s| s.1 * s.2),
@@ -185,6 +190,7 @@ mod tests {
         for r in &result {
             assert!((r.peak_abs_torque_nm - a).abs() < 1e-6, "{r:?}");
             assert!((r.rms_torque_nm - a / 2f64.sqrt()).abs() < 1e-3, "{r:?}");
+            assert!((r.mean_abs_torque_nm - 2.0 * a / std::f64::consts::PI).abs() < 1e-3, "{r:?}");
             assert!((r.peak_speed_rad_per_s - v).abs() < 1e-6);
             assert!((r.peak_power_w - a * v / 2.0).abs() < 1e-3);
             assert!((r.peak_braking_power_w + a * v / 2.0).abs() < 1e-3);
@@ -237,7 +243,7 @@ mod tests {
         let (time, tau, speed) = columns(n, 1e-3, |_, t| if (1.0..=2.9995).contains(&t) { 10.0 } else { 1e6 }, |_, _| 1.0);
         let r = &torque_speed(&time, &tau, &speed, 1.0)[1];
         assert_eq!(r.peak_abs_torque_nm, 10.0);
-        assert!((r.rms_torque_nm - 10.0).abs() < 1e-9);
+        assert!((r.rms_torque_nm - 10.0).abs() < 1e-9 && (r.mean_abs_torque_nm - 10.0).abs() < 1e-9);
         assert_eq!(r.envelope, vec![OperatingPoint { speed_rad_per_s: 1.0, torque_nm: 10.0 }]);
         assert_eq!(r.braking_fraction, 0.0);
         assert_eq!((r.from_s, r.to_s), (1.0, 3.0));
