@@ -71,7 +71,12 @@ fn summary_path(path: &Path) -> Result<PathBuf, Error> {
 fn read_run(path: &Path, label: Option<&String>) -> Result<Run, Error> {
     let file = summary_path(path)?;
     let text = std::fs::read_to_string(&file).map_err(|e| Error::io(format!("reading {}", file.display()), e))?;
-    let summary: Summary = serde_json::from_str(&text).map_err(|e| Error::Usage(format!("{}: not a walk summary: {e}", file.display())))?;
+    let summary: Summary = serde_json::from_str(&text).map_err(|e| {
+        Error::Usage(format!(
+            "{}: not a walk summary of this orchestrator ({e}); replay the gait with `orchestrator scenario walk --params <its params.json>`",
+            file.display()
+        ))
+    })?;
     if summary.gait.torque_speed.len() != JOINT_TYPES.len() {
         return Err(Error::Usage(format!(
             "{}: no torque-speed envelopes (written by an older orchestrator): replay the gait with `orchestrator scenario walk --params <its params.json>`",
