@@ -20,7 +20,9 @@
 //! rank 0 finds the rank silent: a rank that holds candidates sends a heartbeat every
 //! [`HEARTBEAT`], and one not heard from for the cluster's timeout ends the run with
 //! [`OptimError::MpiRank`] naming it; the caller must then [`Cluster::abort`] (a finalize
-//! would wait for the lost rank).
+//! would wait for the lost rank). A call into MPI itself may not return while a rank is stuck
+//! half-way through a message (shared memory); a watchdog thread on rank 0 then ends the
+//! process after the same timeout, naming the rank silent longest.
 //!
 //! Messages (tags below) are byte strings: integers and `f64` bit patterns, little endian.
 
@@ -28,7 +30,7 @@ use std::cell::{Cell, RefCell};
 use std::collections::VecDeque;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{self, RecvTimeoutError, TryRecvError};
-use std::sync::Arc;
+use std::sync::{Arc, Mutex, PoisonError};
 use std::time::{Duration, Instant};
 
 use mpi::point_to_point::MatchedReceiveVec;
@@ -74,6 +76,8 @@ const POLL_MAX: Duration = Duration::from_millis(1);
 pub struct Cluster {
     world: SimpleCommunicator,
     timeout: Duration,
+    /// When each rank was last heard from, for rank 0's MPI thread and its watchdog.
+    watch: Arc<Watch>,
     /// Rank 0's view of each rank (index = rank; entry 0 unused).
     ranks: RefCell<Vec<RankState>>,
     /// Rank 0 has shut the other ranks down.
@@ -87,7 +91,6 @@ struct RankState {
     ready: Option<Ready>,
     /// Candidates handed to the rank and not returned yet (of any batch).
     in_flight: usize,
-    last_heard: Option<Instant>,
     /// Why the rank cannot be used: it declined, or fell silent.
     failed: Option<String>,
     said_bye: bool,
@@ -120,16 +123,25 @@ impl Cluster {
         }
         let world = universe.world();
         let size = world.size() as usize;
-        let now = Instant::now();
-        let ranks = (0..size)
-            .map(|_| RankState {
-                last_heard: Some(now),
-                ..RankState::default()
-            })
-            .collect();
+        let ranks = (0..size).map(|_| RankState::default()).collect();
+        let watch = Arc::new(Watch {
+            state: Mutex::new(WatchState {
+                armed: false,
+                polled: Instant::now(),
+                heard: vec![Some(Instant::now()); size],
+            }),
+        });
+        if world.rank() == 0 && size > 1 {
+            let watch = Arc::clone(&watch);
+            std::thread::Builder::new()
+                .name("mpi-watchdog".into())
+                .spawn(move || watchdog(&watch, timeout))
+                .map_err(|e| OptimError::io("<thread mpi-watchdog>", e))?;
+        }
         Ok(Cluster {
             world,
             timeout,
+            watch,
             ranks: RefCell::new(ranks),
             finished: Cell::new(false),
             _universe: universe,
@@ -329,8 +341,10 @@ impl Cluster {
     /// Rank 0: waits until every other rank has created its workers; a rank that could not is
     /// the error.
     pub(crate) fn await_ready(&self) -> Result<()> {
+        let _armed = self.watch.arm();
         let mut poll = POLL_MIN;
         loop {
+            self.watch.polled();
             let waiting = {
                 let ranks = self.ranks.borrow();
                 if let Some((rank, why)) = ranks.iter().enumerate().skip(1).find_map(|(r, s)| s.failed.as_ref().map(|w| (r, w))) {
@@ -372,8 +386,10 @@ impl Cluster {
                 break;
             }
         }
+        let _armed = self.watch.arm();
         let mut poll = POLL_MIN;
         while !collector.done() {
+            self.watch.polled();
             if stop.is_some_and(|s| s.load(Ordering::Relaxed)) {
                 batch.abandon.store(true, Ordering::Relaxed);
                 return Ok(BatchOutcome::Stopped);
@@ -424,7 +440,7 @@ impl Cluster {
             let state = &mut ranks[rank];
             if state.in_flight == 0 {
                 // Idle until now: its silence counts from this hand-out.
-                state.last_heard = Some(Instant::now());
+                self.watch.set(rank, Some(Instant::now()));
             }
             state.in_flight += 1;
             handed += 1;
@@ -450,7 +466,7 @@ impl Cluster {
             {
                 let mut ranks = self.ranks.borrow_mut();
                 let Some(state) = ranks.get_mut(rank) else { continue };
-                state.last_heard = Some(Instant::now());
+                self.watch.set(rank, Some(Instant::now()));
                 match tag {
                     READY => match decode_ready(&bytes) {
                         Some(Ok(ready)) => state.ready = Some(ready),
@@ -482,7 +498,7 @@ impl Cluster {
         let mut ranks = self.ranks.borrow_mut();
         for (rank, state) in ranks.iter_mut().enumerate().skip(1) {
             let waiting = state.in_flight > 0 || (starting && state.ready.is_none() && state.failed.is_none());
-            let silent = state.last_heard.map_or(Duration::ZERO, |t| t.elapsed());
+            let silent = self.watch.last(rank).map_or(Duration::ZERO, |t| t.elapsed());
             if waiting && state.failed.is_none() && silent > self.timeout {
                 let whom = state.ready.as_ref().map_or_else(String::new, |r| format!(" ({}, pid {})", r.host, r.pid));
                 let doing = if state.in_flight > 0 {
@@ -495,7 +511,7 @@ impl Cluster {
                     silent.as_secs_f64()
                 );
                 state.failed = Some(message.clone());
-                state.last_heard = None;
+                self.watch.set(rank, None);
                 return Err(OptimError::MpiRank { rank, message: message.trim_start().to_string() });
             }
         }
@@ -510,26 +526,20 @@ impl Cluster {
         if self.rank() != 0 || self.finished.replace(true) {
             return Ok(());
         }
-        let live: Vec<usize> = {
-            let ranks = self.ranks.borrow();
-            (1..self.size()).filter(|&r| ranks[r].last_heard.is_some()).collect()
-        };
+        let _armed = self.watch.arm();
+        let live: Vec<usize> = (1..self.size()).filter(|&r| self.watch.last(r).is_some()).collect();
         for &rank in &live {
-            let mut ranks = self.ranks.borrow_mut();
             // Silence counts from the shutdown: the rank may have been idle for long.
-            ranks[rank].last_heard = Some(Instant::now());
-            drop(ranks);
+            self.watch.set(rank, Some(Instant::now()));
             self.send(rank, SHUTDOWN, &[]);
         }
         let mut poll = POLL_MIN;
         loop {
-            let lost = {
-                let ranks = self.ranks.borrow();
-                (1..self.size()).find(|&r| ranks[r].last_heard.is_none())
-            };
+            self.watch.polled();
+            let lost = (1..self.size()).find(|&r| self.watch.last(r).is_none());
             let pending: Vec<usize> = {
                 let ranks = self.ranks.borrow();
-                live.iter().copied().filter(|&r| !ranks[r].said_bye && ranks[r].last_heard.is_some()).collect()
+                live.iter().copied().filter(|&r| !ranks[r].said_bye && self.watch.last(r).is_some()).collect()
             };
             if pending.is_empty() {
                 return match lost {
@@ -547,9 +557,9 @@ impl Cluster {
             for rank in pending {
                 let mut ranks = self.ranks.borrow_mut();
                 let state = &mut ranks[rank];
-                if state.last_heard.is_some_and(|t| t.elapsed() > self.timeout) {
+                if self.watch.last(rank).is_some_and(|t| t.elapsed() > self.timeout) {
                     state.failed = Some(format!("sent nothing for {:.0} s after the end of the run", self.timeout.as_secs_f64()));
-                    state.last_heard = None;
+                    self.watch.set(rank, None);
                 }
             }
             std::thread::sleep(poll);
@@ -565,6 +575,96 @@ impl Drop for Cluster {
         if self.rank() == 0 && !self.finished.get() && self.finish().is_err() {
             self.abort(1);
         }
+    }
+}
+
+/// Rank 0's MPI thread as its watchdog sees it. A call into MPI may not return while a rank
+/// on the same node is stopped half-way through a message (a shared-memory queue's reader waits
+/// for the writer: seen here under load with a rank sent SIGSTOP), and then the MPI thread's own
+/// silence check never runs; the watchdog, a thread that never calls MPI, ends the job instead.
+struct Watch {
+    state: Mutex<WatchState>,
+}
+
+struct WatchState {
+    /// The MPI thread waits on the other ranks (a batch, the start, the end).
+    armed: bool,
+    /// The MPI thread's last turn of its polling loop.
+    polled: Instant,
+    /// When each rank was last heard from (or handed work while idle); `None`: given up.
+    heard: Vec<Option<Instant>>,
+}
+
+/// Disarms the watchdog when the wait ends, however it ends.
+struct Armed<'w>(&'w Watch);
+
+impl Drop for Armed<'_> {
+    fn drop(&mut self) {
+        self.0.lock().armed = false;
+    }
+}
+
+impl Watch {
+    fn lock(&self) -> std::sync::MutexGuard<'_, WatchState> {
+        // A panic elsewhere leaves the plain values usable.
+        self.state.lock().unwrap_or_else(PoisonError::into_inner)
+    }
+
+    fn arm(&self) -> Armed<'_> {
+        let mut state = self.lock();
+        state.armed = true;
+        state.polled = Instant::now();
+        Armed(self)
+    }
+
+    fn polled(&self) {
+        self.lock().polled = Instant::now();
+    }
+
+    fn last(&self, rank: usize) -> Option<Instant> {
+        self.lock().heard.get(rank).copied().flatten()
+    }
+
+    fn set(&self, rank: usize, heard: Option<Instant>) {
+        if let Some(slot) = self.lock().heard.get_mut(rank) {
+            *slot = heard;
+        }
+    }
+}
+
+/// Rank 0's watchdog: once the armed MPI thread has been stuck for `timeout`, prints which rank
+/// has been silent longest and ends the process (without MPI: `mpirun` then ends the job).
+fn watchdog(watch: &Watch, timeout: Duration) {
+    loop {
+        std::thread::sleep(HEARTBEAT);
+        let state = watch.lock();
+        let stuck = state.polled.elapsed();
+        if !(state.armed && stuck > timeout) {
+            continue;
+        }
+        let silent = state
+            .heard
+            .iter()
+            .enumerate()
+            .skip(1)
+            .filter_map(|(rank, heard)| heard.map(|t| (rank, t.elapsed())))
+            .max_by_key(|&(_, silent)| silent);
+        let whom = match silent {
+            Some((rank, silent)) => format!("MPI rank {rank} sent nothing for {:.0} s", silent.as_secs_f64()),
+            None => "a rank was given up".into(),
+        };
+        eprintln!(
+            "error: optimisation: {whom} and rank 0's calls into MPI have not returned for {:.0} s (a rank stopped or lost in the middle of a message): ending the job; the run directory keeps its last checkpoint (continue with --resume)",
+            stuck.as_secs_f64()
+        );
+        // SAFETY: _exit ends the process at once; nothing of this process is needed any more,
+        // and MPI cannot be finalised (exit's handlers might call into it).
+        #[cfg(unix)]
+        unsafe {
+            libc::_exit(1)
+        }
+        #[cfg(not(unix))]
+        std::process::exit(1);
     }
 }
 

@@ -9,6 +9,8 @@ use crate::report::{add_summary_to_best_json, best_gait, fitness_plot};
 use crate::error::Error;
 use crate::locate;
 
+mod mpi;
+
 /// The report's iteration count: the default of `optimize --iterations` and of the benchmark's
 /// full run.
 pub const DEFAULT_ITERATIONS: usize = 300;
@@ -222,6 +224,16 @@ pub struct OptimizeArgs {
     /// values), recorded in the run's config.json [default: 1.80 m, 75 kg, no exoskeleton mass].
     #[arg(long)]
     pub subject: Option<PathBuf>,
+    /// Evaluate on every rank of an MPI job (`mpirun -n N orchestrator optimize --mpi …`; a
+    /// build with the Cargo feature `mpi`): rank 0 runs the optimiser and its run directory,
+    /// every rank evaluates on `--threads` threads of its own; the same result bit for bit as
+    /// without MPI (docs/mpi.md).
+    #[arg(long)]
+    pub mpi: bool,
+    /// With --mpi: how long (s) rank 0 waits for a word from a rank that holds candidates (a
+    /// busy rank reports every second) before it ends the run, naming the rank.
+    #[arg(long, default_value_t = 60.0, requires = "mpi")]
+    pub mpi_timeout: f64,
     /// No progress bar (e.g. in logs).
     #[arg(long)]
     pub quiet: bool,
@@ -454,8 +466,28 @@ pub(crate) fn pso_error(e: optim::OptimError) -> Error {
     Error::Optimize(e.to_string())
 }
 
-/// Runs (or resumes) the optimisation and replays its best gait into the run directory.
+/// Runs (or resumes) the optimisation and replays its best gait into the run directory; with
+/// `--mpi` over the ranks of an MPI job (`mpi.rs`).
 pub fn run(args: OptimizeArgs) -> Result<RunEnd, Error> {
+    if args.mpi {
+        return mpi::run(args);
+    }
+    let prepared = prepare(&args)?;
+    optimise(&args, prepared, None)
+}
+
+/// What an optimisation starts from: its objective and run directory (created, or opened for
+/// a resume), a fresh run's configuration, and Winter's cycle for the best gait's analysis.
+struct Prepared {
+    objective: crate::walking::objective::WalkingObjective,
+    dir: optim::RunDir,
+    /// `None` for a resumed run (its configuration is in its directory).
+    config: Option<optim::OptimizerConfig>,
+    normative: crate::plots::NormativeCycle,
+}
+
+/// Checks the options, builds the objective and creates (or opens) the run directory.
+fn prepare(args: &OptimizeArgs) -> Result<Prepared, Error> {
     use crate::walking::objective::{ObjectiveSettings, WalkingObjective};
 
     // Read before the run, so that a bad --data-dir fails now and not after the optimisation.
@@ -524,6 +556,13 @@ pub fn run(args: OptimizeArgs) -> Result<RunEnd, Error> {
             (objective, dir)
         }
     };
+    Ok(Prepared { objective, dir, config, normative })
+}
+
+/// Runs the prepared optimisation (on this process's threads, and on the other ranks of
+/// `cluster`) and replays its best gait.
+fn optimise(args: &OptimizeArgs, prepared: Prepared, cluster: Option<&mpi::Cluster>) -> Result<RunEnd, Error> {
+    let Prepared { objective, dir, config, normative } = prepared;
     let run_path = dir.path().to_owned();
 
     // Ctrl-C raises the stop flag: the run checkpoints and returns cleanly.
@@ -550,7 +589,7 @@ pub fn run(args: OptimizeArgs) -> Result<RunEnd, Error> {
             .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
     bar.set_position(runner.optimizer().evaluations());
-    let outcome = runner
+    let outcome = mpi::with_cluster(runner, cluster)
         .threads(args.threads)
         .stop_flag(&STOP)
         .parameters(|position| objective.named_parameters(position))
@@ -561,8 +600,12 @@ pub fn run(args: OptimizeArgs) -> Result<RunEnd, Error> {
                 p.best_fitness, p.mean_fitness, p.evaluations_per_second
             ));
         })
-        .run()
-        .map_err(pso_error)?;
+        .run();
+    // The other ranks end before the best gait's replay, which is this rank's alone.
+    if let Some(cluster) = cluster {
+        mpi::finish(cluster, outcome.as_ref().err(), &run_path);
+    }
+    let outcome = outcome.map_err(pso_error)?;
     bar.finish_and_clear();
     print_timing(&outcome.timing);
 

@@ -1,0 +1,337 @@
+//! `optimize --mpi` under OpenMPI's `mpirun` (the Cargo feature `mpi`; tests/run-all.sh builds
+//! it and runs these): on 1, 2 and 3 ranks the same files as the threaded run, byte for byte,
+//! with the swarm and with CMA-ES; a run stopped on 2 ranks resumes on 3 or without MPI with the
+//! uninterrupted run's files; a rank killed with SIGKILL ends the job naming it, the checkpoint
+//! intact, and the resume ends like the uninterrupted run; a stopped (silent) rank is given up
+//! after `--mpi-timeout`, naming it. Without the feature only the refusal of `--mpi` is tested.
+#![cfg(unix)]
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+const EXE: &str = env!("CARGO_BIN_EXE_orchestrator");
+
+fn check(output: &Output, what: &str) {
+    assert!(
+        output.status.success(),
+        "{what}: {}\n{}",
+        String::from_utf8_lossy(&output.stdout),
+        String::from_utf8_lossy(&output.stderr)
+    );
+}
+
+/// Without the feature, `--mpi` says what to build, with no panic.
+#[cfg(not(feature = "mpi"))]
+#[test]
+fn mpi_in_a_build_without_the_feature_says_what_to_build() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let output = Command::new(EXE)
+        .args(["optimize", "--in-process", "--quiet", "--particles", "2", "--iterations", "1", "--mpi", "--run-dir"])
+        .arg(dir.path().join("run"))
+        .output()
+        .expect("run orchestrator");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("--features mpi") && !stderr.contains("panicked"), "{stderr}");
+    assert!(!dir.path().join("run").exists(), "no run directory for a refused run");
+}
+
+#[cfg(feature = "mpi")]
+mod with_mpi {
+    use super::*;
+    use std::fs;
+    use std::process::{Child, Stdio};
+    use std::time::{Duration, Instant};
+
+    /// The small walking problem of every test: short runs, in process.
+    const PROBLEM: [&str; 7] = ["optimize", "--in-process", "--quiet", "--stop-time", "1.5", "--seed", "5"];
+    /// A swarm of 6 for 12 iterations.
+    const PSO: [&str; 4] = ["--particles", "6", "--iterations", "12"];
+    /// A longer swarm, for the runs stopped in the middle: long enough (a second or two here)
+    /// that the signal, sent from this process after a checkpoint, lands well before the end on
+    /// a loaded machine.
+    const LONG: [&str; 4] = ["--particles", "6", "--iterations", "150"];
+    /// CMA-ES: 12 generations of 6.
+    const CMAES: [&str; 6] = ["--optimizer", "cmaes", "--population", "6", "--evaluations", "72"];
+    /// The files a run leaves that must not depend on how it was evaluated.
+    const FILES: [&str; 5] = ["history.csv", "best.json", "checkpoint.json", "best/params.json", "best/summary.json"];
+
+    /// `orchestrator optimize` on threads, without MPI.
+    fn threaded(run_dir: &Path, optimiser: &[&str], threads: &str) -> Command {
+        let mut command = Command::new(EXE);
+        command.args(PROBLEM).args(optimiser).args(["--threads", threads, "--run-dir"]).arg(run_dir);
+        command
+    }
+
+    /// `mpirun -n ranks orchestrator … --mpi` with `args`.
+    fn mpirun(ranks: usize, args: &[&str]) -> Command {
+        assert!(
+            std::env::split_paths(&std::env::var_os("PATH").unwrap_or_default()).any(|d| d.join("mpirun").is_file()),
+            "mpirun is not on PATH: install OpenMPI (apt-get install openmpi-bin libopenmpi-dev), as tests/run-all.sh does"
+        );
+        let mut command = Command::new("mpirun");
+        command
+            .args(["--oversubscribe", "--allow-run-as-root", "-n", &ranks.to_string(), EXE])
+            .args(args)
+            .arg("--mpi")
+            .stdin(Stdio::null());
+        command
+    }
+
+    /// A fresh run of `optimiser` on `ranks` ranks of `threads` threads each.
+    fn on_ranks(ranks: usize, run_dir: &Path, optimiser: &[&str], threads: &str) -> Command {
+        let mut args: Vec<&str> = PROBLEM.to_vec();
+        args.extend_from_slice(optimiser);
+        args.extend_from_slice(&["--threads", threads, "--run-dir"]);
+        let dir = run_dir.to_str().expect("a UTF-8 path");
+        args.push(dir);
+        mpirun(ranks, &args)
+    }
+
+    fn assert_same_files(reference: &Path, other: &Path, how: &str) {
+        for file in FILES {
+            let read = |dir: &Path| fs::read(dir.join(file)).unwrap_or_else(|e| panic!("{}: {e} ({how})", dir.join(file).display()));
+            assert!(read(reference) == read(other), "{file} differs from the threaded run's ({how})");
+        }
+    }
+
+    /// Completed iterations in the checkpoint (`None` while there is none; it is replaced
+    /// atomically, so never seen half-written).
+    fn checkpoint_iteration(dir: &Path) -> Option<u64> {
+        let text = fs::read_to_string(dir.join("checkpoint.json")).ok()?;
+        let value: serde_json::Value = serde_json::from_str(&text).ok()?;
+        value["history"].as_array().map(|h| h.len() as u64)
+    }
+
+    /// Starts `command` (a run in `dir`) and returns it once `iterations` are checkpointed.
+    fn start_and_wait_for_checkpoint(mut command: Command, dir: &Path, iterations: u64) -> Child {
+        let mut child = command.stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().expect("start mpirun");
+        let deadline = Instant::now() + Duration::from_secs(120);
+        loop {
+            assert!(child.try_wait().expect("poll").is_none(), "the run finished before it could be stopped");
+            assert!(Instant::now() < deadline, "the run made no progress");
+            if checkpoint_iteration(dir).is_some_and(|done| done >= iterations) {
+                return child;
+            }
+            std::thread::sleep(Duration::from_millis(2));
+        }
+    }
+
+    /// The pid of MPI rank `rank` among mpirun's children (OpenMPI gives each its rank in
+    /// `OMPI_COMM_WORLD_RANK`), if it is there.
+    fn find_rank(mpirun: u32, rank: usize) -> Option<u32> {
+        let wanted = format!("OMPI_COMM_WORLD_RANK={rank}");
+        for entry in fs::read_dir("/proc").expect("/proc").flatten() {
+            let Some(pid) = entry.file_name().to_str().and_then(|n| n.parse::<u32>().ok()) else { continue };
+            let Ok(stat) = fs::read_to_string(format!("/proc/{pid}/stat")) else { continue };
+            // "pid (comm) state ppid …": the fields after the last ')'.
+            let ppid = stat.rsplit_once(')').and_then(|(_, rest)| rest.split_whitespace().nth(1)?.parse::<u32>().ok());
+            if ppid != Some(mpirun) {
+                continue;
+            }
+            let environ = fs::read(format!("/proc/{pid}/environ")).unwrap_or_default();
+            if environ.split(|&b| b == 0).any(|v| v == wanted.as_bytes()) {
+                return Some(pid);
+            }
+        }
+        None
+    }
+
+    /// [`find_rank`], waiting for the rank to start.
+    fn rank_pid(mpirun: u32, rank: usize) -> u32 {
+        let deadline = Instant::now() + Duration::from_secs(30);
+        loop {
+            if let Some(pid) = find_rank(mpirun, rank) {
+                return pid;
+            }
+            assert!(Instant::now() < deadline, "no process of rank {rank} under mpirun {mpirun}");
+            std::thread::sleep(Duration::from_millis(10));
+        }
+    }
+
+    fn signal(pid: u32, name: &str) {
+        let sent = Command::new("kill").args([&format!("-{name}"), &pid.to_string()]).status().expect("kill");
+        assert!(sent.success(), "kill -{name} {pid}");
+    }
+
+    /// Waits for `child` (mpirun) to end, at most `limit`: the job must never hang (if it does,
+    /// its ranks are killed and the test fails with what it printed).
+    fn wait_with_limit(mut child: Child, limit: Duration, what: &str) -> Output {
+        let deadline = Instant::now() + limit;
+        while child.try_wait().expect("poll").is_none() {
+            if Instant::now() > deadline {
+                for rank in 0..8 {
+                    if let Some(pid) = find_rank(child.id(), rank) {
+                        let _ = Command::new("kill").args(["-KILL", &pid.to_string()]).status();
+                    }
+                }
+                let _ = child.kill();
+                let output = child.wait_with_output().expect("output");
+                panic!("{what}: the job still ran after {limit:?}; it printed:\n{}", String::from_utf8_lossy(&output.stderr));
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        child.wait_with_output().expect("output")
+    }
+
+    /// Resumes the run in `dir` with `command` (its `--resume` given by the caller).
+    fn resume(mut command: Command, how: &str) {
+        check(&command.output().expect("resume"), how);
+    }
+
+    fn resume_args(dir: &Path) -> Vec<String> {
+        ["optimize", "--quiet", "--threads", "1", "--resume"]
+            .iter()
+            .map(|s| s.to_string())
+            .chain([dir.to_str().expect("a UTF-8 path").to_string()])
+            .collect()
+    }
+
+    fn same_as_threaded(optimiser: &[&str]) {
+        let tmp = tempfile::tempdir().expect("tempdir");
+        let reference = tmp.path().join("threads");
+        check(&threaded(&reference, optimiser, "2").output().expect("run"), "threaded run");
+        // Rank counts and threads per rank: (ranks, threads).
+        for (ranks, threads) in [(1, "2"), (2, "1"), (3, "2")] {
+            let dir = tmp.path().join(format!("ranks-{ranks}"));
+            check(&on_ranks(ranks, &dir, optimiser, threads).output().expect("mpirun"), &format!("{ranks} ranks"));
+            assert_same_files(&reference, &dir, &format!("{ranks} ranks of {threads} threads"));
+        }
+    }
+
+    #[test]
+    fn pso_on_1_2_3_ranks_gives_the_threaded_runs_files() {
+        same_as_threaded(&PSO);
+    }
+
+    #[test]
+    fn cmaes_on_1_2_3_ranks_gives_the_threaded_runs_files() {
+        same_as_threaded(&CMAES);
+    }
+
+    /// Started on 2 ranks and killed (SIGKILL to rank 0: mpirun ends the job) after two
+    /// iterations, resumed on 3 ranks, and again without MPI: the uninterrupted run's files.
+    #[test]
+    fn a_run_stopped_on_2_ranks_resumes_on_3_ranks_or_without_mpi() {
+        let tmp = tempfile::tempdir().expect("tempdir");
+        let optimiser = LONG;
+        let reference = tmp.path().join("threads");
+        check(&threaded(&reference, &optimiser, "2").output().expect("run"), "threaded run");
+        let total = checkpoint_iteration(&reference).expect("a checkpoint");
+        for resumed_on in [Some(3), None] {
+            let dir = tmp.path().join(format!("stopped-{resumed_on:?}"));
+            let child = start_and_wait_for_checkpoint(on_ranks(2, &dir, &optimiser, "1"), &dir, 2);
+            signal(rank_pid(child.id(), 0), "KILL");
+            let output = wait_with_limit(child, Duration::from_secs(60), "rank 0 killed");
+            assert!(!output.status.success(), "the killed job must fail");
+            let at = checkpoint_iteration(&dir).expect("a checkpoint");
+            assert!(at < total, "stopped after the last iteration ({at} of {total})");
+            let args = resume_args(&dir);
+            let args: Vec<&str> = args.iter().map(String::as_str).collect();
+            let how = match resumed_on {
+                Some(ranks) => {
+                    resume(mpirun(ranks, &args), &format!("resumed on {ranks} ranks from iteration {at}"));
+                    format!("stopped at {at} on 2 ranks, resumed on {ranks}")
+                }
+                None => {
+                    let mut command = Command::new(EXE);
+                    command.args(&args);
+                    resume(command, &format!("resumed without MPI from iteration {at}"));
+                    format!("stopped at {at} on 2 ranks, resumed without MPI")
+                }
+            };
+            assert_same_files(&reference, &dir, &how);
+        }
+    }
+
+    /// A CMA-ES run started without MPI and killed resumes on 2 ranks with the same result.
+    #[test]
+    fn a_threaded_cmaes_run_resumes_on_2_ranks() {
+        let tmp = tempfile::tempdir().expect("tempdir");
+        let optimiser = ["--optimizer", "cmaes", "--population", "6", "--evaluations", "240"];
+        let reference = tmp.path().join("threads");
+        check(&threaded(&reference, &optimiser, "2").output().expect("run"), "threaded run");
+        let total = checkpoint_iteration(&reference).expect("a checkpoint");
+        let dir = tmp.path().join("killed");
+        let mut child = start_and_wait_for_checkpoint(threaded(&dir, &optimiser, "2"), &dir, 1);
+        child.kill().expect("SIGKILL");
+        child.wait().expect("reap");
+        let at = checkpoint_iteration(&dir).expect("a checkpoint");
+        assert!(at < total, "killed after the last generation ({at} of {total})");
+        let args = resume_args(&dir);
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        resume(mpirun(2, &args), "resumed on 2 ranks");
+        assert_same_files(&reference, &dir, &format!("CMA-ES killed at generation {at} without MPI, resumed on 2 ranks"));
+    }
+
+    /// A rank killed with SIGKILL mid-run: mpirun ends the job (within seconds, no hang) with a
+    /// message naming the rank, rank 0 says where the run stands, the checkpoint is intact,
+    /// and the resume (on 2 ranks) ends with the uninterrupted run's files.
+    #[test]
+    fn a_killed_rank_ends_the_run_naming_it_and_the_resume_completes_it() {
+        let tmp = tempfile::tempdir().expect("tempdir");
+        let optimiser = LONG;
+        let reference = tmp.path().join("threads");
+        check(&threaded(&reference, &optimiser, "2").output().expect("run"), "threaded run");
+        let total = checkpoint_iteration(&reference).expect("a checkpoint");
+        let dir = tmp.path().join("killed");
+        let child = start_and_wait_for_checkpoint(on_ranks(3, &dir, &optimiser, "1"), &dir, 1);
+        signal(rank_pid(child.id(), 2), "KILL");
+        let output = wait_with_limit(child, Duration::from_secs(60), "rank 2 killed");
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert!(!output.status.success(), "{stderr}");
+        assert!(stderr.contains("rank 2") && stderr.contains("signal 9"), "the message must name the rank: {stderr}");
+        assert!(stderr.contains("keeps its last checkpoint") && stderr.contains("--resume"), "rank 0's note: {stderr}");
+        assert!(!stderr.contains("panicked"), "{stderr}");
+        let at = checkpoint_iteration(&dir).expect("an intact checkpoint");
+        assert!(at < total, "killed after the last iteration ({at} of {total})");
+        assert!(!dir.join("best").exists(), "the killed run must not have finished");
+        let args = resume_args(&dir);
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        resume(mpirun(2, &args), "resumed on 2 ranks");
+        assert_same_files(&reference, &dir, &format!("rank 2 killed at iteration {at}, resumed on 2 ranks"));
+    }
+
+    /// A rank that stops answering (SIGSTOP: alive to mpirun, silent to rank 0) is given up after
+    /// `--mpi-timeout`: rank 0 ends the run naming it and aborts the job; the checkpoint is intact.
+    #[test]
+    fn a_silent_rank_is_given_up_after_the_timeout_naming_it() {
+        let tmp = tempfile::tempdir().expect("tempdir");
+        let dir = tmp.path().join("silent");
+        let mut args: Vec<&str> = PROBLEM.to_vec();
+        // Never completed: the run waits for the stopped rank from the moment it stops.
+        args.extend_from_slice(&["--particles", "6", "--iterations", "1000", "--threads", "1", "--mpi-timeout", "3", "--run-dir"]);
+        args.push(dir.to_str().expect("a UTF-8 path"));
+        let child = start_and_wait_for_checkpoint(mpirun(2, &args), &dir, 1);
+        let silent = rank_pid(child.id(), 1);
+        signal(silent, "STOP");
+        let started = Instant::now();
+        let output = wait_with_limit(child, Duration::from_secs(60), "rank 1 stopped");
+        // mpirun's abort kills the stopped rank too; a leftover must not outlive the test.
+        let _ = Command::new("kill").args(["-KILL", &silent.to_string()]).stderr(Stdio::null()).status();
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert!(!output.status.success(), "{stderr}");
+        // The seconds: the timeout, or a little more when the watchdog had to step in.
+        assert!(stderr.contains("MPI rank 1") && stderr.contains("sent nothing for "), "{stderr}");
+        assert!(stderr.contains("keeps its last checkpoint"), "{stderr}");
+        assert!(started.elapsed() >= Duration::from_secs(3), "given up before the timeout");
+        assert!(checkpoint_iteration(&dir).is_some(), "an intact checkpoint");
+        assert!(!dir.join("best").exists(), "the run must not have finished");
+    }
+
+    /// `--mpi` without a launcher is refused with what to run, before any run directory exists.
+    #[test]
+    fn mpi_without_mpirun_says_how_to_start_it() {
+        let dir = tempfile::tempdir().expect("tempdir");
+        let mut command = Command::new(EXE);
+        command.args(PROBLEM).args(PSO).arg("--mpi").arg("--run-dir").arg(dir.path().join("run"));
+        for variable in ["OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"] {
+            command.env_remove(variable);
+        }
+        let output = command.output().expect("run orchestrator");
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(1), "{stderr}");
+        assert!(stderr.contains("mpirun -n N") && !stderr.contains("panicked"), "{stderr}");
+        assert!(!dir.path().join("run").exists(), "no run directory for a refused run");
+    }
+}
