@@ -374,6 +374,8 @@ impl Cluster {
         stop: Option<&AtomicBool>,
         busy: &mut Duration,
     ) -> Result<BatchOutcome> {
+        // From the first hand-out: a send to a stuck rank may not return either.
+        let _armed = self.watch.arm();
         pool.submit(batch)?;
         let mut collector = Collector::new(batch);
         // Every rank's free threads, one candidate per rank in turn: the longest spread out.
@@ -386,7 +388,6 @@ impl Cluster {
                 break;
             }
         }
-        let _armed = self.watch.arm();
         let mut poll = POLL_MIN;
         while !collector.done() {
             self.watch.polled();
