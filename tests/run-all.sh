@@ -3,8 +3,8 @@
 # `cargo xtask deps --tests`: libclang for the `fmi` crate's bindgen, the cross linkers and Rust
 # targets, wine64, qemu-user; then a Python venv with fmpy and fmu-manipulation-toolbox), builds
 # the FMUs for every platform, runs their Windows and aarch64 binaries against the Linux one bit
-# for bit, runs the Rust test suites, checks the FMUs with fmpy and fmutool, and runs the Python
-# cross-checks. Exits non-zero when any check fails.
+# for bit, runs the Rust test suites (and, with OpenMPI, the MPI build's tests), checks the FMUs
+# with fmpy and fmutool, and runs the Python cross-checks. Exits non-zero when any check fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -32,6 +32,15 @@ bash tests/cross/run.sh
 
 step "Rust tests (cargo test --workspace --release)"
 cargo test --workspace --release
+
+step "MPI: optimize --mpi on 1, 2 and 3 ranks (cargo test -p orchestrator --features mpi --test mpi)"
+# OpenMPI (openmpi-bin, libopenmpi-dev): found, or installed with apt-get when this user may,
+# else one line naming the packages (xtask/src/deps.rs). The build with the feature reuses the
+# dependencies above and leaves target/release/orchestrator built with MPI (the same program
+# without --mpi). The tests run mpirun --oversubscribe --allow-run-as-root (docs/mpi.md).
+cargo xtask deps --host-only --mpi
+cargo build --release -p orchestrator --features mpi
+cargo test --release -p orchestrator --features mpi --test mpi
 
 step "fmpy validate / fmutool -check (FMI 2.0 and 3.0)"
 for fmu in target/fmu/body.fmu target/fmu/controller.fmu target/fmu/fmi3/body.fmu target/fmu/fmi3/controller.fmu; do

@@ -19,6 +19,9 @@ pub enum Group {
     Cross,
     /// What the cross-run test needs: Wine for the Windows binary, qemu-user for the aarch64 one.
     CrossRun,
+    /// OpenMPI, for the orchestrator's Cargo feature `mpi` (the `mpi` crate finds it through
+    /// `mpicc`) and its tests (`mpirun`): `deps --mpi`.
+    Mpi,
 }
 
 /// How a requirement is detected.
@@ -115,6 +118,18 @@ const REQUIREMENTS: &[Requirement] = &[
         what: "qemu-aarch64 (runs the aarch64 binary)",
         check: Check::Program("qemu-aarch64"),
         source: Source::Apt("qemu-user"),
+    },
+    Requirement {
+        group: Group::Mpi,
+        what: "mpicc (OpenMPI's headers and libraries, for the mpi crate)",
+        check: Check::Program("mpicc"),
+        source: Source::Apt("libopenmpi-dev"),
+    },
+    Requirement {
+        group: Group::Mpi,
+        what: "mpirun (OpenMPI's launcher)",
+        check: Check::Program("mpirun"),
+        source: Source::Apt("openmpi-bin"),
     },
 ];
 
@@ -308,8 +323,9 @@ pub fn groups_for(args: &[String]) -> Result<Vec<Group>, String> {
     for arg in args {
         match arg.as_str() {
             "--tests" => groups.push(Group::CrossRun),
+            "--mpi" => groups.push(Group::Mpi),
             "--host-only" => groups.retain(|g| *g != Group::Cross),
-            other => return Err(format!("deps: unknown argument {other} (--tests, --host-only)")),
+            other => return Err(format!("deps: unknown argument {other} (--tests, --mpi, --host-only)")),
         }
     }
     Ok(groups)
@@ -317,7 +333,14 @@ pub fn groups_for(args: &[String]) -> Result<Vec<Group>, String> {
 
 #[cfg(test)]
 mod tests {
-    use super::is_library_file;
+    use super::{groups_for, is_library_file, Group};
+
+    #[test]
+    fn mpi_is_a_group_of_its_own() {
+        let groups = groups_for(&["--host-only".into(), "--mpi".into()]).expect("known arguments");
+        assert_eq!(groups, vec![Group::Orchestrator, Group::Mpi]);
+        assert!(!groups_for(&[]).expect("no arguments").contains(&Group::Mpi));
+    }
 
     #[test]
     fn library_names() {

@@ -13,9 +13,9 @@
 //!   runs `orchestrator optimize ARGS` (the project's main job, defaults when no ARGS).
 //! * `cargo xtask check-model-descriptions` fails when `modelDescription/**.xml` differ from
 //!   what the code generates (used by the test script so the committed files cannot drift).
-//! * `cargo xtask deps [--tests] [--host-only]` finds or installs what the builds (and with
-//!   `--tests` the cross-run test) need; `fmu` and `optimize` call the same code first.
-//!   See `deps.rs`.
+//! * `cargo xtask deps [--tests] [--mpi] [--host-only]` finds or installs what the builds (and
+//!   with `--tests` the cross-run test, with `--mpi` OpenMPI for the orchestrator's feature
+//!   `mpi`) need; `fmu` and `optimize` call the same code first. See `deps.rs`.
 
 use std::collections::hash_map::{Entry, HashMap};
 use std::fs;
@@ -412,7 +412,7 @@ fn optimize(root: &Path, args: &[String]) -> Result<(), String> {
     run(command)
 }
 
-const USAGE: &str = "usage: cargo xtask <fmu [--host-only] | optimize [ARGS...] | check-model-descriptions | deps [--tests] [--host-only]>";
+const USAGE: &str = "usage: cargo xtask <fmu [--host-only] | optimize [ARGS...] | check-model-descriptions | deps [--tests] [--mpi] [--host-only]>";
 
 fn main() -> ExitCode {
     let root = workspace_root();
