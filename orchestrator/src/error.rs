@@ -251,6 +251,8 @@ pub enum Error {
     Battery { path: PathBuf, message: String },
     #[error("subject {path}: {message}")]
     Subject { path: PathBuf, message: String },
+    #[error("study {path}: {message}")]
+    Study { path: PathBuf, message: String },
     #[error("{0}")]
     Usage(String),
 }

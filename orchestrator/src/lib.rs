@@ -34,6 +34,7 @@ pub mod report;
 pub mod robustness;
 pub mod scenarios;
 pub mod ssp;
+pub mod study;
 pub mod subject;
 pub mod system;
 pub mod walking;

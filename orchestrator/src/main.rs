@@ -11,7 +11,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-use orchestrator::commands::{bench, check, export_ssp, inspect, optimize, robustness, scenario, simulate, torque_speed};
+use orchestrator::commands::{bench, check, export_ssp, inspect, optimize, robustness, scenario, simulate, study, torque_speed};
 
 #[derive(Parser)]
 #[command(name = "orchestrator", version, about = "FMI 2.0 and FMI 3.0 co-simulation master for the exoskeleton gait FMUs")]
@@ -38,6 +38,9 @@ enum Command {
     /// How large a push, step, slope, payload or slippery patch a gait survives: the
     /// disturbance battery, a table, robustness.json and a survival map.
     Robustness(robustness::RobustnessArgs),
+    /// A grid of optimisations (seeds, options, subjects, body parameters) from one file, each
+    /// a run directory; a finished run is skipped and an unfinished one resumed on a restart.
+    Study(study::StudyArgs),
     /// The drive requirements of walks side by side: per joint peak and RMS torque, speed,
     /// power and the torque-speed envelopes (from optimize and scenario walk summaries).
     TorqueSpeed(torque_speed::TorqueSpeedArgs),
@@ -64,6 +67,7 @@ fn main() -> ExitCode {
         Command::Scenario(args) => scenario::run(args).map(success),
         Command::Optimize(args) => optimize::run(args).map(optimize::RunEnd::exit_code),
         Command::Robustness(args) => robustness::run(args).map(success),
+        Command::Study(args) => study::run(args).map(optimize::RunEnd::exit_code),
         Command::TorqueSpeed(args) => torque_speed::run(args).map(success),
         Command::BenchOptimize(args) => bench::run(args).map(success),
     };

@@ -763,3 +763,61 @@ pub fn torque_speed_comparison(path: &Path, title: &str, runs: &[(String, Vec<cr
         .collect();
     draw_figure(path, title, 1, joints.len(), &panels)
 }
+
+/// A study's figures per condition (`study.png`): one panel per quantity, side by side, the
+/// conditions down the y axis (labelled at the left of the first panel), every finished run of
+/// a condition a point (its seeds) and their mean a bar. `panels` are (quantity, per condition
+/// its runs' values).
+pub fn study_summary(path: &Path, title: &str, conditions: &[String], panels: &[(String, Vec<Vec<f64>>)]) -> Result<(), Error> {
+    let to_error = plot_error(path);
+    let label_room = (7 * conditions.iter().map(|l| l.chars().count()).max().unwrap_or(4)).clamp(40, 500) as u32;
+    let n = conditions.len().max(1);
+    let height = 120 + 26 * n as u32;
+    let width = label_room + 380 * panels.len().max(1) as u32;
+    let root = BitMapBackend::new(path, (width, height + 40)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| to_error(e.to_string()))?;
+    let root = root.titled(title, ("sans-serif", 20)).map_err(|e| to_error(e.to_string()))?;
+    let (first, rest) = root.split_horizontally(label_room + 380);
+    let mut areas = vec![first];
+    areas.extend(rest.split_evenly((1, panels.len().saturating_sub(1).max(1))));
+    for (k, (area, (quantity, values))) in areas.iter().zip(panels).enumerate() {
+        let (x0, x1) = range_of(values.iter().flatten());
+        let mut chart = ChartBuilder::on(area)
+            .margin(10)
+            .x_label_area_size(40)
+            .y_label_area_size(if k == 0 { label_room } else { 10 })
+            .build_cartesian_2d(x0..x1, -0.5..n as f64 - 0.5)
+            .map_err(|e| to_error(e.to_string()))?;
+        chart
+            .configure_mesh()
+            .x_desc(quantity.as_str())
+            .y_labels(n)
+            .y_label_formatter(&|y| {
+                let i = y.round();
+                if k == 0 && (y - i).abs() < 1e-6 && i >= 0.0 {
+                    // Top to bottom in the study's order.
+                    conditions.get(n - 1 - i as usize).cloned().unwrap_or_default()
+                } else {
+                    String::new()
+                }
+            })
+            .light_line_style(WHITE)
+            .draw()
+            .map_err(|e| to_error(e.to_string()))?;
+        for (i, runs) in values.iter().enumerate() {
+            let y = (n - 1 - i) as f64;
+            let finite: Vec<f64> = runs.iter().copied().filter(|v| v.is_finite()).collect();
+            chart
+                .draw_series(finite.iter().map(|&v| Circle::new((v, y), 4, LEFT_COLOR.filled())))
+                .map_err(|e| to_error(e.to_string()))?;
+            if !finite.is_empty() {
+                let mean = finite.iter().sum::<f64>() / finite.len() as f64;
+                chart
+                    .draw_series(std::iter::once(PathElement::new(vec![(mean, y - 0.3), (mean, y + 0.3)], RIGHT_COLOR.stroke_width(2))))
+                    .map_err(|e| to_error(e.to_string()))?;
+            }
+        }
+    }
+    root.present().map_err(|e| to_error(e.to_string()))?;
+    Ok(())
+}

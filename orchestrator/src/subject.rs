@@ -112,11 +112,17 @@ impl Subject {
             }
             body.insert(key, value);
         }
-        Ok(Subject {
+        let subject = Subject {
             source: path.display().to_string(),
             exoskeleton,
             body,
-        })
+        };
+        // The body's own checks of the segments and exoskeleton parts this subject gives, now
+        // rather than when a run initialises the body.
+        if let Some(params) = subject.body_params().map_err(bad)? {
+            params.validate().map_err(|e| bad(e.to_string()))?;
+        }
+        Ok(subject)
     }
 
     /// Sets this subject's body parameters on `description`'s body: the walking system's
@@ -324,6 +330,8 @@ mod tests {
             ("exoskeleton = \"missing.toml\"\n", "missing.toml"),
             ("weight = 70\n", "unknown field"),
             ("exoskeleton_mass = 25\n", "exoskeleton_mass = 25 needs an exoskeleton"),
+            ("[body]\n\"exo.shank.mass\" = -2\n", "exo.shank.mass"),
+            ("height = 1.2\n", "subject.height"),
             ("exoskeleton = \"ekso\"\nexoskeleton_mass = -3\n", "exoskeleton_mass = -3: must be a positive number"),
         ] {
             let message = parse(text).expect_err(text);

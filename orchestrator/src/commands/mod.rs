@@ -10,6 +10,7 @@ pub mod optimize;
 pub mod robustness;
 pub mod scenario;
 pub mod simulate;
+pub mod study;
 pub mod torque_speed;
 
 use crate::locate;
