@@ -11,7 +11,8 @@
 //!
 //! Only the thread that initialised MPI calls it (`MPI_THREAD_FUNNELED`); it polls
 //! (`MPI_Improbe`) with short sleeps instead of blocking in MPI, whose blocking calls spin a
-//! core that the evaluations need.
+//! core that the evaluations need, and sends buffered (`MPI_Bsend`), so that no send waits
+//! for its receiver.
 //!
 //! A dead rank: OpenMPI's `mpirun` aborts the whole job when a rank dies (tested: a rank
 //! killed with SIGKILL, then SIGTERM to the others within a second, SIGKILL after); its
@@ -67,6 +68,11 @@ const SHUTDOWN: Tag = 6;
 /// Worker → rank 0: the last message of the rank.
 const BYE: Tag = 7;
 
+/// The buffer of the buffered sends. A rank has at most one candidate per thread, one result
+/// per thread and a heartbeat a second under way, so 16 MiB holds some 20,000 messages of a
+/// 72-parameter problem (a message: 8 bytes a value, MPI's overhead of about 100 bytes).
+const SEND_BUFFER: usize = 16 << 20;
+
 /// The shortest and longest sleep of a polling loop with nothing to do: short while messages
 /// come (an evaluation takes milliseconds at least), longer when idle (a poll costs a few µs).
 const POLL_MIN: Duration = Duration::from_micros(20);
@@ -82,8 +88,23 @@ pub struct Cluster {
     ranks: RefCell<Vec<RankState>>,
     /// Rank 0 has shut the other ranks down.
     finished: Cell<bool>,
+    stats: Cell<MasterStats>,
     // Last: MPI_Finalize after everything else is dropped.
     _universe: mpi::environment::Universe,
+}
+
+/// What rank 0's MPI thread spent on the other ranks' candidates (this process's threads
+/// aside): [`Cluster::master_stats`].
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct MasterStats {
+    /// Candidates handed to other ranks.
+    pub hand_outs: u64,
+    /// Time spent handing them out: claiming, encoding, sending.
+    pub hand_out_time: Duration,
+    /// Evaluations received from other ranks.
+    pub results: u64,
+    /// Time spent on them: receiving, decoding, placing (the next hand-out not included).
+    pub result_time: Duration,
 }
 
 #[derive(Default)]
@@ -113,7 +134,7 @@ impl Cluster {
                 LAUNCHER_VARIABLES.join(", ")
             )));
         }
-        let Some((universe, threading)) = mpi::initialize_with_threading(mpi::Threading::Funneled) else {
+        let Some((mut universe, threading)) = mpi::initialize_with_threading(mpi::Threading::Funneled) else {
             return Err(OptimError::MpiLaunch("MPI is already initialised in this process".into()));
         };
         if threading == mpi::Threading::Single {
@@ -121,6 +142,7 @@ impl Cluster {
                 "this MPI library offers no thread support (MPI_THREAD_FUNNELED is needed: the evaluations run on threads)".into(),
             ));
         }
+        universe.set_buffer_size(SEND_BUFFER);
         let world = universe.world();
         let size = world.size() as usize;
         let ranks = (0..size).map(|_| RankState::default()).collect();
@@ -144,8 +166,14 @@ impl Cluster {
             watch,
             ranks: RefCell::new(ranks),
             finished: Cell::new(false),
+            stats: Cell::new(MasterStats::default()),
             _universe: universe,
         })
+    }
+
+    /// Rank 0: the cost of the other ranks' candidates so far.
+    pub fn master_stats(&self) -> MasterStats {
+        self.stats.get()
     }
 
     /// This process's rank (0 runs the optimiser).
@@ -193,8 +221,11 @@ impl Cluster {
         self.world.abort(code)
     }
 
+    /// Buffered (`MPI_Bsend`): returns once the message is copied. A standard send of a
+    /// candidate (600 bytes) waited here until the receiver polled, milliseconds on a loaded
+    /// machine, for every hand-out (measured: docs/mpi.md).
     fn send(&self, rank: usize, tag: Tag, bytes: &[u8]) {
-        self.world.process_at_rank(rank as i32).send_with_tag(bytes, tag);
+        self.world.process_at_rank(rank as i32).buffered_send_with_tag(bytes, tag);
     }
 
     // ---- ranks other than 0 -------------------------------------------------------------
@@ -435,6 +466,7 @@ impl Cluster {
             if !free || batch.abandon.load(Ordering::Relaxed) {
                 break;
             }
+            let started = Instant::now();
             let Some(particle) = batch.claim() else { break };
             self.send(rank, TASK, &encode_task(batch, particle));
             let mut ranks = self.ranks.borrow_mut();
@@ -445,6 +477,11 @@ impl Cluster {
             }
             state.in_flight += 1;
             handed += 1;
+            drop(ranks);
+            let mut stats = self.stats.get();
+            stats.hand_outs += 1;
+            stats.hand_out_time += started.elapsed();
+            self.stats.set(stats);
         }
         Ok(handed > 0)
     }
@@ -461,6 +498,7 @@ impl Cluster {
         let mut any = false;
         while let Some(probed) = self.world.any_process().immediate_matched_probe() {
             any = true;
+            let started = Instant::now();
             let (bytes, status) = probed.matched_receive_vec::<u8>();
             let rank = status.source_rank() as usize;
             let tag = status.tag();
@@ -486,6 +524,10 @@ impl Cluster {
                     (batch, collector.as_deref_mut(), schedule.as_deref_mut(), busy.as_deref_mut())
                 {
                     collector.take(reply, Some(rank), schedule, busy)?;
+                    let mut stats = self.stats.get();
+                    stats.results += 1;
+                    stats.result_time += started.elapsed();
+                    self.stats.set(stats);
                     self.hand_out(rank, batch, 1)?;
                 }
             }

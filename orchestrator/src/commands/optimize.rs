@@ -21,6 +21,9 @@ pub const DEFAULT_PARTICLES: usize = 60;
 /// CMA-ES's default budget: the swarm's default run, 60 × 300 evaluations.
 pub const DEFAULT_EVALUATIONS: u64 = (DEFAULT_PARTICLES * DEFAULT_ITERATIONS) as u64;
 
+/// A resolved [`GaitRequestArgs`]: the speed, the CPG frequency's bounds and the force limit.
+pub type GaitRequest = (Option<f64>, Option<(f64, f64)>, Option<f64>);
+
 /// What the walking objective asks for beyond its fitness function, shared by `optimize` and
 /// `bench-optimize`.
 #[derive(Debug, Clone, Args)]
@@ -47,7 +50,7 @@ impl GaitRequestArgs {
     pub fn resolve(
         &self,
         fitness: crate::walking::scoring::FitnessKind,
-    ) -> Result<(Option<f64>, Option<(f64, f64)>, Option<f64>), Error> {
+    ) -> Result<GaitRequest, Error> {
         use crate::walking::scoring::FitnessKind;
         if self.speed.is_some() && !matches!(fitness, FitnessKind::Effort | FitnessKind::SpeedTarget) {
             return Err(Error::Usage(format!(
