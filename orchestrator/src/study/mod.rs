@@ -38,6 +38,9 @@ use crate::error::Error;
 /// Options the study sets itself for every run.
 const RESERVED: [&str; 5] = ["run-dir", "resume", "threads", "quiet", "mpi"];
 
+/// The most runs one study may expand to.
+const MAX_RUNS: usize = 100_000;
+
 /// Options whose values are paths, resolved relative to the study file.
 const PATH_OPTIONS: [&str; 5] = ["init", "robust", "subject", "fmu-dir", "data-dir"];
 
@@ -170,7 +173,10 @@ impl Study {
         let mut runs = Vec::new();
         // The cartesian product, the last axis varying fastest.
         let counts: Vec<usize> = file.grid.values().map(Vec::len).collect();
-        let total: usize = counts.iter().product();
+        let total = counts.iter().try_fold(1usize, |n, &c| n.checked_mul(c).filter(|&n| n <= MAX_RUNS));
+        let Some(total) = total else {
+            return Err(bad(format!("the grid has more than {MAX_RUNS} runs ({counts:?} values per axis): split the study")));
+        };
         for index in 0..total {
             let mut rest = index;
             let mut choice = vec![0; counts.len()];
