@@ -3,22 +3,16 @@
 //! with the swarm and with CMA-ES; a run stopped on 2 ranks resumes on 3 or without MPI with the
 //! uninterrupted run's files; a rank killed with SIGKILL ends the job naming it, the checkpoint
 //! intact, and the resume ends like the uninterrupted run; a stopped (silent) rank is given up
-//! after `--mpi-timeout`, naming it. Without the feature only the refusal of `--mpi` is tested.
+//! after `--mpi-timeout`, naming it; through the FMUs, the same files on 2 ranks, and a rank
+//! without the FMUs named. Without the feature only the refusal of `--mpi` is tested.
 #![cfg(unix)]
 
-use std::path::Path;
-use std::process::{Command, Output};
+use std::process::Command;
+
+#[cfg(feature = "mpi")]
+mod common;
 
 const EXE: &str = env!("CARGO_BIN_EXE_orchestrator");
-
-fn check(output: &Output, what: &str) {
-    assert!(
-        output.status.success(),
-        "{what}: {}\n{}",
-        String::from_utf8_lossy(&output.stdout),
-        String::from_utf8_lossy(&output.stderr)
-    );
-}
 
 /// Without the feature, `--mpi` says what to build, with no panic.
 #[cfg(not(feature = "mpi"))]
@@ -40,8 +34,18 @@ fn mpi_in_a_build_without_the_feature_says_what_to_build() {
 mod with_mpi {
     use super::*;
     use std::fs;
-    use std::process::{Child, Stdio};
+    use std::path::Path;
+    use std::process::{Child, Output, Stdio};
     use std::time::{Duration, Instant};
+
+    fn check(output: &Output, what: &str) {
+        assert!(
+            output.status.success(),
+            "{what}: {}\n{}",
+            String::from_utf8_lossy(&output.stdout),
+            String::from_utf8_lossy(&output.stderr)
+        );
+    }
 
     /// The small walking problem of every test: short runs, in process.
     const PROBLEM: [&str; 7] = ["optimize", "--in-process", "--quiet", "--stop-time", "1.5", "--seed", "5"];
@@ -317,6 +321,61 @@ mod with_mpi {
         assert!(started.elapsed() >= Duration::from_secs(3), "given up before the timeout");
         assert!(checkpoint_iteration(&dir).is_some(), "an intact checkpoint");
         assert!(!dir.join("best").exists(), "the run must not have finished");
+    }
+
+    /// Through the FMUs (each rank instantiates its own): 2 ranks give the threaded run's files.
+    #[test]
+    fn through_the_fmus_2_ranks_give_the_threaded_runs_files() {
+        let fmus = common::fmu_dir();
+        let fmus = fmus.to_str().expect("a UTF-8 path");
+        let tmp = tempfile::tempdir().expect("tempdir");
+        let run = |dir: &Path, mpi: bool| {
+            let dir_arg = dir.to_str().expect("a UTF-8 path");
+            let args = ["optimize", "--quiet", "--fmu-dir", fmus, "--stop-time", "0.3", "--seed", "3", "--particles", "4", "--iterations", "2", "--threads", "1", "--run-dir", dir_arg];
+            let mut command = if mpi {
+                mpirun(2, &args)
+            } else {
+                let mut command = Command::new(EXE);
+                command.args(args);
+                command
+            };
+            check(&command.output().expect("run"), if mpi { "2 ranks" } else { "threads" });
+        };
+        let (reference, ranks) = (tmp.path().join("threads"), tmp.path().join("ranks"));
+        run(&reference, false);
+        run(&ranks, true);
+        assert_same_files(&reference, &ranks, "through the FMUs, 2 ranks");
+    }
+
+    /// A rank that cannot build its workers (here: the FMUs, given by a relative `--fmu-dir`,
+    /// are not where it runs) ends the run with an error naming it, the other ranks shut down.
+    #[test]
+    fn a_rank_without_the_fmus_ends_the_run_naming_it() {
+        let tmp = tempfile::tempdir().expect("tempdir");
+        let (here, elsewhere) = (tmp.path().join("here"), tmp.path().join("elsewhere"));
+        fs::create_dir_all(&here).expect("mkdir");
+        fs::create_dir_all(&elsewhere).expect("mkdir");
+        std::os::unix::fs::symlink(common::fmu_dir(), here.join("fmu")).expect("symlink");
+        let run_dir = tmp.path().join("run");
+        let run_dir = run_dir.to_str().expect("a UTF-8 path");
+        let args = ["optimize", "--quiet", "--fmu-dir", "fmu", "--particles", "2", "--iterations", "1", "--stop-time", "0.3", "--mpi", "--run-dir", run_dir];
+        // MPMD: rank 0 where the FMUs are, rank 1 where they are not.
+        let output = Command::new("mpirun")
+            .args(["--oversubscribe", "--allow-run-as-root", "-n", "1", "-wdir"])
+            .arg(&here)
+            .arg(EXE)
+            .args(args)
+            .args([":", "-n", "1", "-wdir"])
+            .arg(&elsewhere)
+            .arg(EXE)
+            .args(args)
+            .stdin(Stdio::null())
+            .output()
+            .expect("mpirun");
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert!(!output.status.success(), "{stderr}");
+        assert!(stderr.contains("MPI rank 1 cannot evaluate") && stderr.contains("fmu/body.fmu"), "{stderr}");
+        assert!(!stderr.contains("panicked"), "{stderr}");
     }
 
     /// `--mpi` without a launcher is refused with what to run, before any run directory exists.
