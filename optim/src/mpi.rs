@@ -67,6 +67,12 @@ const ALIVE: Tag = 5;
 const SHUTDOWN: Tag = 6;
 /// Worker → rank 0: the last message of the rank.
 const BYE: Tag = 7;
+/// Rank → rank 0 ([`Cluster::share_jobs`]): the next job, please (with the previous job's end).
+const JOB_REQUEST: Tag = 8;
+/// Rank 0 → rank: run this job.
+const JOB: Tag = 9;
+/// Rank 0 → rank: no more jobs.
+const NO_JOB: Tag = 10;
 
 /// The buffer of the buffered sends. A rank has at most one candidate per thread, one result
 /// per thread and a heartbeat a second under way, so 16 MiB holds some 20,000 messages of a
@@ -611,6 +617,201 @@ impl Cluster {
     }
 }
 
+/// How one job of [`Cluster::share_jobs`] ended.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum JobEnd {
+    Done,
+    /// The job failed (the others go on).
+    Failed(String),
+    /// The job was interrupted: no further job is started.
+    Stopped,
+}
+
+/// What [`Cluster::share_jobs`] tells rank 0's caller, on rank 0's calling thread.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum JobEvent {
+    Started { job: usize, rank: usize },
+    Ended { job: usize, rank: usize, end: JobEnd },
+}
+
+/// Rank 0's queue of jobs, claimed in order by its own job thread and for the other ranks.
+struct JobQueue {
+    next: usize,
+    jobs: usize,
+    stopped: bool,
+}
+
+impl JobQueue {
+    fn claim(&mut self) -> Option<usize> {
+        (!self.stopped && self.next < self.jobs).then(|| {
+            self.next += 1;
+            self.next - 1
+        })
+    }
+}
+
+impl Cluster {
+    /// Runs the jobs `0..jobs` over every rank, whole jobs (e.g. the runs of a study), each
+    /// rank one at a time in the order they are claimed: a rank asks rank 0 for the next once
+    /// its job is done. Rank 0 runs jobs too, on a thread of its own, while its calling thread
+    /// serves the other ranks and reports every start and end to `events` (rank 0 only). A
+    /// collective call: every rank calls it with the same `jobs`; `run` must not call MPI.
+    /// A job that ends [`JobEnd::Stopped`] starts no further job anywhere. Returns once every
+    /// rank is told there is nothing left and rank 0's own job returned; after it, the other
+    /// ranks have nothing more to do (rank 0 has no evaluation ranks to shut down).
+    ///
+    /// Jobs are not watched for silence: a rank that dies ends the job through the launcher,
+    /// and the jobs' own files tell where they stand.
+    pub fn share_jobs<F>(&self, jobs: usize, run: F, mut events: impl FnMut(JobEvent)) -> Result<()>
+    where
+        F: Fn(usize) -> JobEnd + Sync,
+    {
+        if self.rank() != 0 {
+            return self.job_loop(&run);
+        }
+        let queue = Mutex::new(JobQueue { next: 0, jobs, stopped: false });
+        let lock = || queue.lock().unwrap_or_else(PoisonError::into_inner);
+        let result = std::thread::scope(|scope| -> Result<()> {
+            let (tx, local) = mpsc::channel::<JobEvent>();
+            let (run, queue) = (&run, &queue);
+            std::thread::Builder::new()
+                .name("mpi-job".into())
+                .spawn_scoped(scope, move || {
+                    loop {
+                        let claimed = queue.lock().unwrap_or_else(PoisonError::into_inner).claim();
+                        let Some(job) = claimed else { break };
+                        if tx.send(JobEvent::Started { job, rank: 0 }).is_err() {
+                            break;
+                        }
+                        let end = run(job);
+                        if end == JobEnd::Stopped {
+                            queue.lock().unwrap_or_else(PoisonError::into_inner).stopped = true;
+                        }
+                        if tx.send(JobEvent::Ended { job, rank: 0, end }).is_err() {
+                            break;
+                        }
+                    }
+                })
+                .map_err(|e| OptimError::io("<thread mpi-job>", e))?;
+            let mut open_ranks = self.size() - 1;
+            let mut local_done = false;
+            let mut poll = POLL_MIN;
+            while open_ranks > 0 || !local_done {
+                let mut active = false;
+                while let Some(probed) = self.world.any_process().immediate_matched_probe() {
+                    active = true;
+                    let (bytes, status) = probed.matched_receive_vec::<u8>();
+                    let rank = status.source_rank() as usize;
+                    if status.tag() != JOB_REQUEST {
+                        return Err(malformed(rank, &format!("message of tag {} during the jobs", status.tag())));
+                    }
+                    if let Some((job, end)) = decode_job_end(&bytes).ok_or_else(|| malformed(rank, "job request"))? {
+                        if end == JobEnd::Stopped {
+                            lock().stopped = true;
+                        }
+                        events(JobEvent::Ended { job, rank, end });
+                    }
+                    let claimed = lock().claim();
+                    match claimed {
+                        Some(job) => {
+                            self.send(rank, JOB, &(job as u64).to_le_bytes());
+                            events(JobEvent::Started { job, rank });
+                        }
+                        None => {
+                            self.send(rank, NO_JOB, &[]);
+                            open_ranks -= 1;
+                        }
+                    }
+                }
+                loop {
+                    match local.try_recv() {
+                        Ok(event) => {
+                            active = true;
+                            events(event);
+                        }
+                        Err(TryRecvError::Empty) => break,
+                        Err(TryRecvError::Disconnected) => {
+                            local_done = true;
+                            break;
+                        }
+                    }
+                }
+                if active {
+                    poll = POLL_MIN;
+                } else {
+                    std::thread::sleep(poll);
+                    poll = (poll * 2).min(JOB_POLL_MAX);
+                }
+            }
+            Ok(())
+        });
+        // Every other rank was told there are no more jobs: nothing to shut down.
+        self.finished.set(true);
+        result
+    }
+
+    /// Ranks other than 0: asks rank 0 for job after job until it has none.
+    fn job_loop<F: Fn(usize) -> JobEnd>(&self, run: &F) -> Result<()> {
+        let root = self.world.process_at_rank(0);
+        let mut ended: Option<(usize, JobEnd)> = None;
+        loop {
+            self.send(0, JOB_REQUEST, &encode_job_end(ended.as_ref()));
+            let mut poll = POLL_MIN;
+            let (bytes, status) = loop {
+                if let Some(probed) = root.immediate_matched_probe() {
+                    break probed.matched_receive_vec::<u8>();
+                }
+                std::thread::sleep(poll);
+                poll = (poll * 2).min(JOB_POLL_MAX);
+            };
+            match status.tag() {
+                JOB => {
+                    let job = bytes.first_chunk::<8>().map(|b| u64::from_le_bytes(*b) as usize).ok_or_else(|| malformed(0, "job"))?;
+                    ended = Some((job, run(job)));
+                }
+                NO_JOB => return Ok(()),
+                tag => return Err(malformed(0, &format!("message of tag {tag} during the jobs"))),
+            }
+        }
+    }
+}
+
+/// The longest sleep of the job loops' polling: a job lasts seconds to hours.
+const JOB_POLL_MAX: Duration = Duration::from_millis(10);
+
+fn encode_job_end(ended: Option<&(usize, JobEnd)>) -> Vec<u8> {
+    let Some((job, end)) = ended else { return Vec::new() };
+    let mut bytes = Vec::new();
+    put_u64(&mut bytes, *job as u64);
+    match end {
+        JobEnd::Done => bytes.push(0),
+        JobEnd::Stopped => bytes.push(2),
+        JobEnd::Failed(why) => {
+            bytes.push(1);
+            bytes.extend_from_slice(why.as_bytes());
+        }
+    }
+    bytes
+}
+
+/// `None` inside: the rank's first request. `None` outside: malformed.
+#[allow(clippy::option_option)]
+fn decode_job_end(bytes: &[u8]) -> Option<Option<(usize, JobEnd)>> {
+    if bytes.is_empty() {
+        return Some(None);
+    }
+    let mut reader = Reader(bytes);
+    let job = usize::try_from(reader.u64()?).ok()?;
+    let (&kind, rest) = reader.0.split_first()?;
+    let end = match kind {
+        0 => JobEnd::Done,
+        1 => JobEnd::Failed(String::from_utf8_lossy(rest).into_owned()),
+        2 => JobEnd::Stopped,
+        _ => return None,
+    };
+    Some(Some((job, end)))
+}
+
 impl Drop for Cluster {
     /// Rank 0 shuts the other ranks down before MPI is finalised; with a rank lost, the job is
     /// aborted instead (a finalize would wait for it forever).
@@ -930,5 +1131,10 @@ mod tests {
         let ready = decode_ready(&encode_ready(4)).expect("ready").expect("ok");
         assert_eq!((ready.threads, ready.pid), (4, std::process::id()));
         assert_eq!(decode_ready(b"\x01no FMUs").expect("ready").err(), Some("no FMUs".to_string()));
+        for end in [JobEnd::Done, JobEnd::Stopped, JobEnd::Failed("no FMU".into())] {
+            assert_eq!(decode_job_end(&encode_job_end(Some(&(5, end.clone())))), Some(Some((5, end))));
+        }
+        assert_eq!(decode_job_end(&encode_job_end(None)), Some(None));
+        assert_eq!(decode_job_end(&[1, 2, 3]), None);
     }
 }

@@ -30,6 +30,23 @@ fn mpi_in_a_build_without_the_feature_says_what_to_build() {
     assert!(!dir.path().join("run").exists(), "no run directory for a refused run");
 }
 
+/// Without the feature, `study --mpi` says what to build, before the study directory exists.
+#[cfg(not(feature = "mpi"))]
+#[test]
+fn study_mpi_in_a_build_without_the_feature_says_what_to_build() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    std::fs::write(dir.path().join("study.toml"), "[base]\nin-process = true\n[grid]\nseed = [1, 2]\n").expect("write");
+    let output = Command::new(EXE)
+        .args(["study", "study.toml", "--mpi", "--out-dir", "out"])
+        .current_dir(dir.path())
+        .output()
+        .expect("run orchestrator");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("--features mpi") && !stderr.contains("panicked"), "{stderr}");
+    assert!(!dir.path().join("out").exists(), "no study directory for a refused study");
+}
+
 #[cfg(feature = "mpi")]
 mod with_mpi {
     use super::*;
@@ -376,6 +393,110 @@ mod with_mpi {
         assert!(!output.status.success(), "{stderr}");
         assert!(stderr.contains("MPI rank 1 cannot evaluate") && stderr.contains("fmu/body.fmu"), "{stderr}");
         assert!(!stderr.contains("panicked"), "{stderr}");
+    }
+
+    /// The study of tests/study.rs with twice the seeds and longer runs: eight runs of about a
+    /// second here, so that the job can be ended with runs still to do.
+    const STUDY: &str = "[base]\nparticles = 4\niterations = 40\nin-process = true\nstop-time = 1.5\n\n[grid]\nseed = [1, 2, 3, 4]\n\"body.exo.thigh.mass\" = [0, 2.5]\n";
+    const STUDY_RUNS: [&str; 8] = [
+        "body.exo.thigh.mass=0_seed=1",
+        "body.exo.thigh.mass=0_seed=2",
+        "body.exo.thigh.mass=0_seed=3",
+        "body.exo.thigh.mass=0_seed=4",
+        "body.exo.thigh.mass=2.5_seed=1",
+        "body.exo.thigh.mass=2.5_seed=2",
+        "body.exo.thigh.mass=2.5_seed=3",
+        "body.exo.thigh.mass=2.5_seed=4",
+    ];
+    const STUDY_FILES: [&str; 4] = ["best.json", "history.csv", "checkpoint.json", "best/params.json"];
+
+    /// `orchestrator study study.toml --threads 1 --out-dir OUT` in `dir`, on `ranks` ranks
+    /// (`--mpi`) or without MPI.
+    fn study(dir: &Path, out: &str, ranks: Option<usize>) -> Command {
+        let args = ["study", "study.toml", "--threads", "1", "--out-dir", out];
+        let mut command = match ranks {
+            Some(ranks) => mpirun(ranks, &args),
+            None => {
+                let mut command = Command::new(EXE);
+                command.args(args);
+                command
+            }
+        };
+        command.current_dir(dir);
+        command
+    }
+
+    fn assert_same_study(dir: &Path, reference: &str, other: &str) {
+        for run in STUDY_RUNS {
+            for file in STUDY_FILES {
+                let read = |out: &str| {
+                    let path = dir.join(out).join("runs").join(run).join(file);
+                    fs::read(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+                };
+                assert!(read(reference) == read(other), "{run}/{file}: {other} differs from {reference}");
+            }
+        }
+        let table = |out: &str| fs::read_to_string(dir.join(out).join("study.csv")).expect("study.csv");
+        assert_eq!(table(reference), table(other));
+    }
+
+    /// A study on 2 ranks (whole runs on each) gives the plain study's files, byte for byte.
+    #[test]
+    fn a_study_on_2_ranks_gives_the_plain_studys_files() {
+        let tmp = tempfile::tempdir().expect("tempdir");
+        fs::write(tmp.path().join("study.toml"), STUDY).expect("write");
+        check(&study(tmp.path(), "plain", None).output().expect("study"), "plain study");
+        let output = study(tmp.path(), "ranks", Some(2)).output().expect("study --mpi");
+        check(&output, "study on 2 ranks");
+        let stdout = String::from_utf8_lossy(&output.stdout);
+        assert!(stdout.contains("on rank 1") && stdout.contains("on rank 0"), "both ranks run runs: {stdout}");
+        assert!(stdout.contains("8 of 8 runs finished"), "{stdout}");
+        assert_same_study(tmp.path(), "plain", "ranks");
+        assert!(fs::metadata(tmp.path().join("ranks/study.png")).expect("study.png").len() > 5_000);
+    }
+
+    /// A study on 2 ranks whose job is ended once a run has finished (the others unfinished or
+    /// not started) completes when started again on 2 ranks, with the plain study's files.
+    #[test]
+    fn a_study_ended_half_way_on_2_ranks_completes_when_started_again() {
+        let tmp = tempfile::tempdir().expect("tempdir");
+        fs::write(tmp.path().join("study.toml"), STUDY).expect("write");
+        check(&study(tmp.path(), "plain", None).output().expect("study"), "plain study");
+        let mut command = study(tmp.path(), "cut", Some(2));
+        let child = command.stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().expect("start mpirun");
+        let runs = tmp.path().join("cut/runs");
+        let deadline = Instant::now() + Duration::from_secs(120);
+        while !STUDY_RUNS.iter().any(|run| runs.join(run).join("best/summary.json").is_file()) {
+            assert!(Instant::now() < deadline, "no run of the study finished");
+            std::thread::sleep(Duration::from_millis(2));
+        }
+        // mpirun passes SIGTERM to the ranks and ends the job.
+        signal(child.id(), "TERM");
+        wait_with_limit(child, Duration::from_secs(60), "the study ended by SIGTERM");
+        let finished = STUDY_RUNS.iter().filter(|run| runs.join(run).join("best/summary.json").is_file()).count();
+        assert!(finished < STUDY_RUNS.len(), "the study ended before it could be cut");
+        let output = study(tmp.path(), "cut", Some(2)).output().expect("study --mpi again");
+        check(&output, "the study started again on 2 ranks");
+        let stdout = String::from_utf8_lossy(&output.stdout);
+        assert!(stdout.contains("finished before, skipped"), "{stdout}");
+        assert_same_study(tmp.path(), "plain", "cut");
+    }
+
+    /// `study --mpi` without a launcher is refused as `optimize --mpi` is, writing nothing.
+    #[test]
+    fn study_mpi_without_mpirun_says_how_to_start_it() {
+        let dir = tempfile::tempdir().expect("tempdir");
+        fs::write(dir.path().join("study.toml"), STUDY).expect("write");
+        let mut command = Command::new(EXE);
+        command.args(["study", "study.toml", "--mpi", "--out-dir", "out"]).current_dir(dir.path());
+        for variable in ["OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"] {
+            command.env_remove(variable);
+        }
+        let output = command.output().expect("run orchestrator");
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(1), "{stderr}");
+        assert!(stderr.contains("mpirun -n N") && !stderr.contains("panicked"), "{stderr}");
+        assert!(!dir.path().join("out").exists(), "no study directory for a refused study");
     }
 
     /// `--mpi` without a launcher is refused with what to run, before any run directory exists.

@@ -9,7 +9,7 @@ use crate::report::{add_summary_to_best_json, best_gait, fitness_plot};
 use crate::error::Error;
 use crate::locate;
 
-mod mpi;
+pub(crate) mod mpi;
 
 /// The report's iteration count: the default of `optimize --iterations` and of the benchmark's
 /// full run.
@@ -568,10 +568,15 @@ fn optimise(args: &OptimizeArgs, prepared: Prepared, cluster: Option<&mpi::Clust
     let Prepared { objective, dir, config, normative } = prepared;
     let run_path = dir.path().to_owned();
 
-    // Ctrl-C raises the stop flag: the run checkpoints and returns cleanly.
-    if let Err(e) = ctrlc::set_handler(on_interrupt) {
-        eprintln!("warning: Ctrl-C will not checkpoint: {e}");
-    }
+    // Ctrl-C raises the stop flag: the run checkpoints and returns cleanly. Installed once per
+    // process: a study runs run after run here, and the handler (with its static flag) serves
+    // them all; a second installation would be refused.
+    static HANDLER: std::sync::Once = std::sync::Once::new();
+    HANDLER.call_once(|| {
+        if let Err(e) = ctrlc::set_handler(on_interrupt) {
+            eprintln!("warning: Ctrl-C will not checkpoint: {e}");
+        }
+    });
 
     // A fresh run has its configuration, a resumed one reads it from its directory.
     let runner = match config {

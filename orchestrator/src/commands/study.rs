@@ -10,6 +10,8 @@ use super::optimize::RunEnd;
 use crate::error::Error;
 use crate::study::{parse_optimize, summary, RunState, Study};
 
+mod mpi;
+
 /// `orchestrator study`.
 #[derive(Debug, Args)]
 pub struct StudyArgs {
@@ -24,6 +26,12 @@ pub struct StudyArgs {
     /// List the runs and what a start would do with each; run nothing, write nothing.
     #[arg(long)]
     pub dry_run: bool,
+    /// Spread the runs over the ranks of an MPI job (`mpirun -n N orchestrator study --mpi …`;
+    /// a build with the Cargo feature `mpi`): each rank runs whole runs, one at a time on its
+    /// `--threads`, taking the next unfinished one when its run ends; rank 0 also keeps the
+    /// study's table. The same runs, bit for bit, as without MPI (docs/cluster.md).
+    #[arg(long, conflicts_with = "dry_run")]
+    pub mpi: bool,
 }
 
 /// Runs the study's runs in order, then writes `study.csv` and `study.png`.
@@ -44,6 +52,9 @@ pub fn run(args: StudyArgs) -> Result<RunEnd, Error> {
         }
         return Ok(RunEnd::Completed);
     }
+    if args.mpi {
+        return mpi::run(&args, study);
+    }
     study.prepare()?;
     let mut failures: Vec<(String, String)> = Vec::new();
     let mut end = RunEnd::Completed;
@@ -53,29 +64,46 @@ pub fn run(args: StudyArgs) -> Result<RunEnd, Error> {
             println!("[{}/{total}] {}: finished before, skipped", k + 1, run.name);
             continue;
         }
-        println!("[{}/{total}] {}: {}", k + 1, run.name, if state == RunState::Unfinished { "resuming" } else { "optimising" });
-        // Checked when the study was read; a resume's arguments are the study's own.
-        let optimize_args = parse_optimize(&run.arguments(args.threads)).map_err(Error::Usage)?;
-        match super::optimize::run(optimize_args) {
+        println!("[{}/{total}] {}: {}", k + 1, run.name, what(state));
+        match run_one(run, args.threads)? {
             Ok(RunEnd::Completed) => {}
             Ok(RunEnd::Interrupted) => {
                 end = RunEnd::Interrupted;
                 break;
             }
-            // One run's failure (an FMU error, a full disk) is reported and the others go on;
-            // the next start tries it again.
-            Err(error) => {
-                eprintln!("error: run {}: {error}", run.name);
-                failures.push((run.name.clone(), error.to_string()));
-            }
+            Err(error) => failures.push((run.name.clone(), error)),
         }
         // After every run, so that an interrupted study leaves its table.
         let rows = summary::rows(&study, &failures)?;
         summary::write_csv(&study, &rows)?;
     }
-    let rows = summary::rows(&study, &failures)?;
-    summary::write_csv(&study, &rows)?;
-    summary::plot(&study, &rows)?;
+    finish(&study, &failures, end)
+}
+
+/// What a start does with a run in `state` (not finished).
+fn what(state: RunState) -> &'static str {
+    if state == RunState::Unfinished { "resuming" } else { "optimising" }
+}
+
+/// One run of the study on this process's `threads`, fresh or resumed. The outer error is the
+/// study's (its arguments do not parse); the inner one the run's own failure (an FMU error, a
+/// full disk), reported here and recorded: the other runs go on and the next start tries it
+/// again.
+fn run_one(run: &crate::study::PlannedRun, threads: usize) -> Result<Result<RunEnd, String>, Error> {
+    // Checked when the study was read; a resume's arguments are the study's own.
+    let optimize_args = parse_optimize(&run.arguments(threads)).map_err(Error::Usage)?;
+    Ok(super::optimize::run(optimize_args).map_err(|error| {
+        eprintln!("error: run {}: {error}", run.name);
+        error.to_string()
+    }))
+}
+
+/// The study's table and plot once its runs have returned; the failures are the error.
+fn finish(study: &Study, failures: &[(String, String)], end: RunEnd) -> Result<RunEnd, Error> {
+    let total = study.runs.len();
+    let rows = summary::rows(study, failures)?;
+    summary::write_csv(study, &rows)?;
+    summary::plot(study, &rows)?;
     let finished = rows.iter().filter(|r| r.state == "finished").count();
     println!(
         "study {}: {finished} of {total} runs finished; wrote {} and {}",

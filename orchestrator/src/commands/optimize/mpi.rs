@@ -18,9 +18,15 @@ pub(super) enum Cluster {}
 /// `optimize --mpi` on this rank.
 #[cfg(not(feature = "mpi"))]
 pub(super) fn run(_args: OptimizeArgs) -> Result<RunEnd, Error> {
-    Err(Error::Usage(
+    Err(not_built())
+}
+
+/// `--mpi` (of `optimize` or `study`) in a build without MPI: what to build.
+#[cfg(not(feature = "mpi"))]
+pub(crate) fn not_built() -> Error {
+    Error::Usage(
         "--mpi: this orchestrator was built without MPI; build it with `cargo build --release -p orchestrator --features mpi` (needs an MPI library: on Debian `apt-get install openmpi-bin libopenmpi-dev`) and start it with `mpirun -n N`".into(),
-    ))
+    )
 }
 
 /// `optimize --mpi` on this rank.
