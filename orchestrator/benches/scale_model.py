@@ -16,11 +16,11 @@ import csv
 import math
 import sys
 
-C_MS = float(__import__("os").environ.get("C_MS", "0.80"))  # ms per simulated second (FMUs)
-U_MS = float(__import__("os").environ.get("U_MS", "0.5"))  # update + recording per iteration
+C_MS = float(__import__("os").environ.get("C_MS", "0.75"))  # ms per simulated second (FMUs, unloaded)
+U_MS = float(__import__("os").environ.get("U_MS", "0.8"))  # update + recording per iteration
 HAND_US, RESULT_US = 5.8, 4.5  # rank 0 per candidate to another rank (docs/mpi.md)
 POLL_MS = 0.5  # rank 0's mean polling latency at a batch's end (sleeps up to 1 ms)
-REPLAY_S = float(__import__("os").environ.get("REPLAY_S", "2.0"))  # best gait's replay + plots, serial
+REPLAY_S = float(__import__("os").environ.get("REPLAY_S", "1.3"))  # best gait's replay + plots, serial
 
 
 def batches(path):
@@ -73,7 +73,7 @@ def main(paths):
     histories = [batches(p) for p in paths]
     print(f"{len(histories)} runs; C = {C_MS} ms per simulated second, U = {U_MS} ms, replay {REPLAY_S} s")
     shape = [m / x for h in histories for (_, m, x) in h]
-    print(f"batch mean/max of the walk's length: {sum(shape) / len(shape):.3f} (60 candidates: at most {60 * sum(shape) / len(shape):.1f} workers kept busy)")
+    print(f"batch mean/max of the walk's length: {sum(shape) / len(shape):.3f} (a batch of 60 is worth {60 * sum(shape) / len(shape):.1f} workers busy for its whole length)")
     one = sum(run_time(h, 1, mpi=False)[0] for h in histories) / len(histories)
     print(f"one default run on 1 worker: {one:.0f} s of evaluation")
     for threads in (1, 8):

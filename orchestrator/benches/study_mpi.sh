@@ -2,7 +2,8 @@
 # A benchmark, not a test (docs/cluster.md, "A study on 1 and 2 ranks"): one study of 16 short
 # runs, in process, timed four ways on this machine: without MPI on 1 and on 2 threads, and
 # under MPI on 1 rank × 2 threads and 2 ranks × 1 thread (whole runs on each rank). Checks that
-# every way gives the same files as the first. Needs a build with the feature:
+# every way gives the same files as the first. The 1-rank run is timed twice: as mpirun binds
+# it by default (to one core) and with its two cores. Needs a build with the feature:
 #   cargo build --release -p orchestrator --features mpi
 # Usage: orchestrator/benches/study_mpi.sh [orchestrator binary] [work directory]
 set -eu
@@ -33,9 +34,12 @@ timed() {
 }
 timed plain-threads-1 "$exe" study study.toml --threads 1
 timed plain-threads-2 "$exe" study study.toml --threads 2
-timed mpi-1-rank-x-2-threads mpirun --oversubscribe -n 1 "$exe" study study.toml --threads 2 --mpi
+timed mpi-1-rank-x-2-threads-bound mpirun --oversubscribe -n 1 "$exe" study study.toml --threads 2 --mpi
+# OpenMPI binds each rank to one core when it starts 2 or fewer: a rank of 2 threads needs
+# its cores (--map-by slot:PE=2) or no binding.
+timed mpi-1-rank-x-2-threads mpirun --oversubscribe --map-by slot:PE=2 -n 1 "$exe" study study.toml --threads 2 --mpi
 timed mpi-2-ranks-x-1-thread mpirun --oversubscribe -n 2 "$exe" study study.toml --threads 1 --mpi
-for out in plain-threads-2 mpi-1-rank-x-2-threads mpi-2-ranks-x-1-thread; do
+for out in plain-threads-2 mpi-1-rank-x-2-threads-bound mpi-1-rank-x-2-threads mpi-2-ranks-x-1-thread; do
     for run in plain-threads-1/runs/*; do
         name=$(basename "$run")
         for file in best.json history.csv checkpoint.json best/params.json; do
