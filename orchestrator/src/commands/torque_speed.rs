@@ -101,50 +101,33 @@ pub fn run(args: TorqueSpeedArgs) -> Result<(), Error> {
         return Err(Error::Usage(format!("{} labels for {} runs: give one per run, or none", args.label.len(), args.runs.len())));
     }
     let runs: Vec<Run> = args.runs.iter().enumerate().map(|(i, path)| read_run(path, args.label.get(i))).collect::<Result<_, _>>()?;
-    let mut csv = String::from(
-        "run,total_mass_kg,speed_after_startup_mps,effort_Nms,joint,peak_abs_torque_Nm,mean_abs_torque_Nm,rms_torque_Nm,peak_speed_rad_per_s,p99_abs_torque_Nm,p99_speed_rad_per_s,peak_power_W,peak_braking_power_W,braking_fraction\n",
-    );
-    println!(
-        "{:<24} {:>8} {:>7} {:>7}  {:<6} {:>6} {:>6} {:>6} {:>7} {:>6} {:>7} {:>6} {:>7}",
-        "run", "mass kg", "v m/s", "E N·m·s", "joint", "peak", "mean", "RMS", "ω rad/s", "p99 τ", "p99 ω", "P W", "brake W"
-    );
+    // The table shows each figure under a short name, the CSV under its full one.
+    let short = ["peak", "mean", "RMS", "ω rad/s", "p99 τ", "p99 ω", "P W", "brake W", "braking"];
+    let mut csv = String::from("run,total_mass_kg,speed_after_startup_mps,effort_Nms,joint");
+    let width = runs.iter().map(|r| r.label.chars().count()).fold(12, usize::max);
+    let mut header = format!("{:<width$} {:>8} {:>7} {:>7}  {:<6}", "run", "mass kg", "v m/s", "E N·m·s", "joint");
+    if let Some(first) = runs.first().and_then(|r| r.summary.gait.torque_speed.first()) {
+        for ((name, _), short) in first.figures().iter().zip(short) {
+            csv.push_str(&format!(",{name}"));
+            header.push_str(&format!(" {short:>7}"));
+        }
+    }
+    csv.push('\n');
+    println!("{header}");
     for run in &runs {
         let m = &run.summary.metrics;
-        let effort = m.effort();
+        let (mass, speed, effort) = (m.body_mass, run.summary.gait.speed_after_startup_mps, m.effort());
         for t in &run.summary.gait.torque_speed {
-            println!(
-                "{:<24} {:>8.1} {:>7.3} {:>7.2}  {:<6} {:>6.0} {:>6.0} {:>6.0} {:>7.1} {:>6.0} {:>7.1} {:>6.0} {:>7.0}",
-                run.label,
-                m.body_mass,
-                run.summary.gait.speed_after_startup_mps,
-                effort,
-                t.joint,
-                t.peak_abs_torque_nm,
-                t.mean_abs_torque_nm,
-                t.rms_torque_nm,
-                t.peak_speed_rad_per_s,
-                t.p99_abs_torque_nm,
-                t.p99_speed_rad_per_s,
-                t.peak_power_w,
-                t.peak_braking_power_w
-            );
-            csv.push_str(&format!(
-                "{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
-                csv_field(&run.label),
-                m.body_mass,
-                run.summary.gait.speed_after_startup_mps,
-                effort,
-                t.joint,
-                t.peak_abs_torque_nm,
-                t.mean_abs_torque_nm,
-                t.rms_torque_nm,
-                t.peak_speed_rad_per_s,
-                t.p99_abs_torque_nm,
-                t.p99_speed_rad_per_s,
-                t.peak_power_w,
-                t.peak_braking_power_w,
-                t.braking_fraction
-            ));
+            let mut line = format!("{:<width$} {mass:>8.1} {speed:>7.3} {effort:>7.2}  {:<6}", run.label, t.joint);
+            csv.push_str(&format!("{},{mass},{speed},{effort},{}", csv_field(&run.label), t.joint));
+            for (name, value) in t.figures() {
+                // Torques, powers to the unit; speeds to 0.1 rad/s; the braking share to 0.01.
+                let digits = if name.contains("speed") { 1 } else if name == "braking_fraction" { 2 } else { 0 };
+                line.push_str(&format!(" {value:>7.digits$}"));
+                csv.push_str(&format!(",{value}"));
+            }
+            println!("{line}");
+            csv.push('\n');
         }
     }
     let labelled: Vec<(String, Vec<TorqueSpeed>)> = runs.iter().map(|r| (r.label.clone(), r.summary.gait.torque_speed.clone())).collect();

@@ -67,6 +67,21 @@ pub struct TorqueSpeed {
 }
 
 impl TorqueSpeed {
+    /// The scalar figures by their JSON (and CSV) names.
+    pub fn figures(&self) -> [(&'static str, f64); 9] {
+        [
+            ("peak_abs_torque_Nm", self.peak_abs_torque_nm),
+            ("mean_abs_torque_Nm", self.mean_abs_torque_nm),
+            ("rms_torque_Nm", self.rms_torque_nm),
+            ("peak_speed_rad_per_s", self.peak_speed_rad_per_s),
+            ("p99_abs_torque_Nm", self.p99_abs_torque_nm),
+            ("p99_speed_rad_per_s", self.p99_speed_rad_per_s),
+            ("peak_power_W", self.peak_power_w),
+            ("peak_braking_power_W", self.peak_braking_power_w),
+            ("braking_fraction", self.braking_fraction),
+        ]
+    }
+
     /// The torque (N·m) needed at speed `speed` or faster: the envelope's staircase.
     pub fn torque_needed_at(&self, speed: f64) -> f64 {
         self.envelope.iter().find(|p| p.speed_rad_per_s >= speed).map_or(0.0, |p| p.torque_nm)
