@@ -42,6 +42,8 @@ fn a_study_killed_half_way_and_started_again_ends_as_an_uninterrupted_one() {
     std::fs::write(dir.path().join("study.toml"), STUDY).expect("write");
     let whole = study(dir.path(), "whole");
     assert!(whole.status.success(), "{}", String::from_utf8_lossy(&whole.stderr));
+    // One Ctrl-C handler serves every run of the study (a second installation was refused).
+    assert!(!String::from_utf8_lossy(&whole.stderr).contains("Ctrl-C will not checkpoint"), "{}", String::from_utf8_lossy(&whole.stderr));
 
     // Killed (SIGKILL) once the second run has started: the first finished, the second not.
     let mut child = Command::new(env!("CARGO_BIN_EXE_orchestrator"))
