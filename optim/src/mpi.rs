@@ -656,7 +656,10 @@ impl Cluster {
     /// its job is done. Rank 0 runs jobs too, on a thread of its own, while its calling thread
     /// serves the other ranks and reports every start and end to `events` (rank 0 only). A
     /// collective call: every rank calls it with the same `jobs`; `run` must not call MPI.
-    /// A job that ends [`JobEnd::Stopped`] starts no further job anywhere. Returns once every
+    /// A job that ends [`JobEnd::Stopped`] starts no further job anywhere; a rank whose job
+    /// ended [`JobEnd::Failed`] is given no further job (a node without the FMUs or with a
+    /// full disk would otherwise fail every job in turn, quickly), and the jobs left go to the
+    /// other ranks (with no rank left, they stay undone). Returns once every
     /// rank is told there is nothing left and rank 0's own job returned; after it, the other
     /// ranks have nothing more to do (rank 0 has no evaluation ranks to shut down).
     ///
@@ -687,7 +690,8 @@ impl Cluster {
                         if end == JobEnd::Stopped {
                             queue.lock().unwrap_or_else(PoisonError::into_inner).stopped = true;
                         }
-                        if tx.send(JobEvent::Ended { job, rank: 0, end }).is_err() {
+                        let failed = matches!(end, JobEnd::Failed(_));
+                        if tx.send(JobEvent::Ended { job, rank: 0, end }).is_err() || failed {
                             break;
                         }
                     }
@@ -705,13 +709,15 @@ impl Cluster {
                     if status.tag() != JOB_REQUEST {
                         return Err(malformed(rank, &format!("message of tag {} during the jobs", status.tag())));
                     }
+                    let mut failed = false;
                     if let Some((job, end)) = decode_job_end(&bytes).ok_or_else(|| malformed(rank, "job request"))? {
                         if end == JobEnd::Stopped {
                             lock().stopped = true;
                         }
+                        failed = matches!(end, JobEnd::Failed(_));
                         events(JobEvent::Ended { job, rank, end });
                     }
-                    let claimed = lock().claim();
+                    let claimed = if failed { None } else { lock().claim() };
                     match claimed {
                         Some(job) => {
                             self.send(rank, JOB, &(job as u64).to_le_bytes());

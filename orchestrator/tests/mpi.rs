@@ -482,6 +482,45 @@ mod with_mpi {
         assert_same_study(tmp.path(), "plain", "cut");
     }
 
+    /// A rank whose run fails (here: the FMUs, given by a relative `fmu-dir`, are not where it
+    /// runs) runs no further run; the others take its share, the study names the failed run,
+    /// and a start without MPI completes it.
+    #[test]
+    fn a_rank_whose_run_fails_runs_no_more_and_the_others_finish_the_study() {
+        let tmp = tempfile::tempdir().expect("tempdir");
+        let (here, elsewhere) = (tmp.path().join("here"), tmp.path().join("elsewhere"));
+        let text = "[base]\nfmu-dir = \"fmu\"\nparticles = 2\niterations = 2\nstop-time = 0.3\n\n[grid]\nseed = [1, 2, 3, 4]\n";
+        for dir in [&here, &elsewhere] {
+            fs::create_dir_all(dir).expect("mkdir");
+            fs::write(dir.join("study.toml"), text).expect("write");
+        }
+        std::os::unix::fs::symlink(common::fmu_dir(), here.join("fmu")).expect("symlink");
+        let out = tmp.path().join("out");
+        let out = out.to_str().expect("a UTF-8 path");
+        let args = ["study", "study.toml", "--threads", "1", "--mpi", "--out-dir", out];
+        // MPMD: rank 0 where the FMUs are, rank 1 where they are not.
+        let output = Command::new("mpirun")
+            .args(["--oversubscribe", "--allow-run-as-root", "-n", "1", "-wdir"])
+            .arg(&here)
+            .arg(EXE)
+            .args(args)
+            .args([":", "-n", "1", "-wdir"])
+            .arg(&elsewhere)
+            .arg(EXE)
+            .args(args)
+            .stdin(Stdio::null())
+            .output()
+            .expect("mpirun");
+        let (stdout, stderr) = (String::from_utf8_lossy(&output.stdout), String::from_utf8_lossy(&output.stderr));
+        assert!(!output.status.success(), "{stdout}\n{stderr}");
+        assert!(stderr.contains("MPI rank 1 runs no further run") && stderr.contains("1 of 4 runs failed"), "{stderr}");
+        assert!(stdout.contains("3 of 4 runs finished"), "{stdout}");
+        assert!(!stderr.contains("panicked"), "{stderr}");
+        let again = Command::new(EXE).args(["study", "study.toml", "--threads", "1", "--out-dir", out]).current_dir(&here).output().expect("study");
+        check(&again, "the study started again without MPI");
+        assert!(String::from_utf8_lossy(&again.stdout).contains("4 of 4 runs finished"));
+    }
+
     /// `study --mpi` without a launcher is refused as `optimize --mpi` is, writing nothing.
     #[test]
     fn study_mpi_without_mpirun_says_how_to_start_it() {

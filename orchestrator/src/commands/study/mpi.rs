@@ -85,6 +85,7 @@ pub(super) fn run(args: &StudyArgs, study: Study) -> Result<RunEnd, Error> {
                     if rank != 0 {
                         eprintln!("error: run {} (MPI rank {rank}): {error}", run.name);
                     }
+                    eprintln!("MPI rank {rank} runs no further run of this study (a failing node would fail them all); the others take its share");
                     failures.push((run.name.clone(), error));
                 }
             }
