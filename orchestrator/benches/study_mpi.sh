@@ -1,6 +1,6 @@
 #!/bin/sh
 # A benchmark, not a test (docs/cluster.md, "A study on 1 and 2 ranks"): one study of 16 short
-# runs, in process, timed four ways on this machine: without MPI on 1 and on 2 threads, and
+# runs, in process, timed five ways on this machine: without MPI on 1 and on 2 threads, and
 # under MPI on 1 rank × 2 threads and 2 ranks × 1 thread (whole runs on each rank). Checks that
 # every way gives the same files as the first. The 1-rank run is timed twice: as mpirun binds
 # it by default (to one core) and with its two cores. Needs a build with the feature:
