@@ -13,10 +13,11 @@
 //! speed = [1.1, 1.33]
 //! subject = ["default", "subjects/small.toml"]   # "default": no --subject
 //! "body.exo.thigh.mass" = [0, 3]                  # any body parameter (a subject file's [body])
+//! exoskeleton = ["indego", "rewalk"]              # as are height, mass, exoskeleton_mass
 //! ```
 //!
-//! Every axis is an option of `orchestrator optimize`, `subject` (a subject file or `default`)
-//! or `body.<parameter>`. A run is named by its axis values (`seed=1_speed=1.1_…`) and lives in
+//! Every axis is an option of `orchestrator optimize`, `subject` (a subject file or `default`),
+//! a subject file's `height`, `mass`, `exoskeleton` or `exoskeleton_mass`, or `body.<parameter>`. A run is named by its axis values (`seed=1_speed=1.1_…`) and lives in
 //! `<out>/runs/<name>/`. Starting the study again skips a finished run (its `best/summary.json`
 //! exists), resumes an unfinished one (`--resume`) and starts the others; `study.json` records
 //! the study's axes so that a different study in the same directory is refused. At the end (and
@@ -43,6 +44,10 @@ const MAX_RUNS: usize = 100_000;
 
 /// Options whose values are paths, resolved relative to the study file.
 const PATH_OPTIONS: [&str; 5] = ["init", "robust", "subject", "fmu-dir", "data-dir"];
+
+/// Keys of a subject file that may be axes or [base] values themselves: written, over the run's
+/// subject file, into the subject file the study generates for the run.
+const SUBJECT_KEYS: [&str; 4] = ["height", "mass", "exoskeleton", "exoskeleton_mass"];
 
 /// The study file as written.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -268,7 +273,7 @@ fn value_text(value: &toml::Value) -> String {
 /// but letters, digits, `.`, `-` and `+` replaced by `-`.
 fn label(axis: &str, value: &toml::Value) -> String {
     let text = value_text(value);
-    let text = if PATH_OPTIONS.contains(&axis) {
+    let text = if PATH_OPTIONS.contains(&axis) || axis == "exoskeleton" {
         Path::new(&text).file_stem().map_or(text.clone(), |s| s.to_string_lossy().into_owned())
     } else {
         text
@@ -287,7 +292,20 @@ fn command_line(options: &[(String, toml::Value)], base_dir: &Path, generated: &
     let mut args = Vec::new();
     let mut subject: Option<PathBuf> = None;
     let mut body = toml::Table::new();
+    let mut top = toml::Table::new();
     for (key, value) in options {
+        if SUBJECT_KEYS.contains(&key.as_str()) {
+            let value = match (key.as_str(), value) {
+                // A preset file is relative to the study file, not to the generated subject.
+                ("exoskeleton", toml::Value::String(s)) if s.ends_with(".toml") => toml::Value::String(resolve(s).display().to_string()),
+                ("exoskeleton", toml::Value::String(_)) => value.clone(),
+                (_, toml::Value::Float(_)) => value.clone(),
+                (_, toml::Value::Integer(i)) => toml::Value::Float(*i as f64),
+                (_, other) => return Err(format!("{key} = {other}: a subject's {key} is {}", if key == "exoskeleton" { "a preset's name or file" } else { "a number" })),
+            };
+            top.insert(key.clone(), value);
+            continue;
+        }
         if let Some(parameter) = key.strip_prefix("body.") {
             let number = match value {
                 toml::Value::Float(x) => *x,
@@ -317,7 +335,7 @@ fn command_line(options: &[(String, toml::Value)], base_dir: &Path, generated: &
             other => return Err(format!("{key} = {other}: an option takes a string, a number or true/false")),
         }
     }
-    if body.is_empty() {
+    if body.is_empty() && top.is_empty() {
         if let Some(path) = &subject {
             // Read now: a bad subject file fails before anything runs.
             crate::subject::Subject::from_file(path).map_err(|e| e.to_string())?;
@@ -325,7 +343,7 @@ fn command_line(options: &[(String, toml::Value)], base_dir: &Path, generated: &
         }
         return Ok((args, None));
     }
-    // The run's subject file with the body values over its own [body].
+    // The run's subject file with the study's subject keys and body values over its own.
     let mut table = match &subject {
         Some(path) => {
             let text = std::fs::read_to_string(path).map_err(|e| format!("subject {}: {e}", path.display()))?;
@@ -340,17 +358,48 @@ fn command_line(options: &[(String, toml::Value)], base_dir: &Path, generated: &
             *preset = path.parent().unwrap_or(Path::new(".")).join(preset.as_str()).display().to_string();
         }
     }
-    let entry = table.entry("body").or_insert_with(|| toml::Value::Table(toml::Table::new()));
-    let Some(own) = entry.as_table_mut() else {
-        return Err("the subject's [body] is not a table".into());
-    };
-    own.extend(body);
+    table.extend(top);
+    if !body.is_empty() {
+        let entry = table.entry("body").or_insert_with(|| toml::Value::Table(toml::Table::new()));
+        let Some(own) = entry.as_table_mut() else {
+            return Err("the subject's [body] is not a table".into());
+        };
+        own.extend(body);
+    }
     let text = format!(
-        "# Written by orchestrator study: {} with the study's body values.\n{}",
+        "# Written by orchestrator study: {} with the study's values.\n{}",
         subject.as_ref().map_or_else(|| "the default subject".to_owned(), |p| p.display().to_string()),
         toml::to_string(&table).map_err(|e| e.to_string())?
     );
     crate::subject::Subject::parse(&text, generated).map_err(|e| e.to_string())?;
     args.extend(["--subject".to_owned(), generated.display().to_string()]);
     Ok((args, Some((generated.to_owned(), text))))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn expand(text: &str) -> Result<Study, String> {
+        let dir = tempfile::tempdir().expect("tempdir");
+        let path = dir.path().join("s.toml");
+        std::fs::write(&path, text).expect("write");
+        Study::read(&path, &dir.path().join("out")).map_err(|e| e.to_string())
+    }
+
+    #[test]
+    fn subject_keys_as_axes_give_each_run_its_subject_file() {
+        let study = expand("[base]\nmass = 60\n[grid]\nexoskeleton = [\"indego\", \"rewalk\"]\nheight = [1.6, 1.9]\n").expect("valid");
+        assert_eq!(study.runs.len(), 4);
+        assert_eq!(study.runs[1].name, "exoskeleton=indego_height=1.9");
+        let (path, text) = study.runs[1].generated_subject.clone().expect("a generated subject");
+        let subject = crate::subject::Subject::parse(&text, &path).expect("parses");
+        assert_eq!(subject.exoskeleton.as_deref(), Some("Indego"));
+        assert_eq!((subject.body["subject.height"], subject.body["subject.mass"]), (1.9, 60.0));
+        assert!(study.runs[1].options.ends_with(&["--subject".to_owned(), path.display().to_string()]));
+        let message = expand("[grid]\nexoskeleton = [\"rewolk\"]\n").expect_err("unknown preset");
+        assert!(message.contains("did you mean rewalk"), "{message}");
+        let message = expand("[grid]\nheight = [\"tall\"]\n").expect_err("not a number");
+        assert!(message.contains("height = \"tall\": a subject's height is a number"), "{message}");
+    }
 }
