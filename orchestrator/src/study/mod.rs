@@ -79,7 +79,7 @@ pub struct PlannedRun {
     pub dir: PathBuf,
     /// The subject file the study writes for this run (its `body.*` values over its subject),
     /// and its text.
-    pub generated_subject: Option<(PathBuf, String)>,
+    pub generated_subject: GeneratedSubject,
 }
 
 /// A study read and expanded.
@@ -281,10 +281,13 @@ fn label(axis: &str, value: &toml::Value) -> String {
     text.chars().map(|c| if c.is_ascii_alphanumeric() || ".-+".contains(c) { c } else { '-' }).collect()
 }
 
+/// A run's generated subject file: its path and text.
+type GeneratedSubject = Option<(PathBuf, String)>;
+
 /// `optimize`'s options for `options` (option name → value): paths resolved against
-/// `base_dir`, `body.*` values folded into a subject file to be written at `generated` (with
-/// the run's own subject file's keys), checked as a subject.
-fn command_line(options: &[(String, toml::Value)], base_dir: &Path, generated: &Path) -> Result<(Vec<String>, Option<(PathBuf, String)>), String> {
+/// `base_dir`, subject keys and `body.*` values folded into a subject file to be written at
+/// `generated` (over the run's own subject file's keys), checked as a subject.
+fn command_line(options: &[(String, toml::Value)], base_dir: &Path, generated: &Path) -> Result<(Vec<String>, GeneratedSubject), String> {
     let resolve = |text: &str| -> PathBuf {
         let path = Path::new(text);
         if path.is_absolute() { path.to_owned() } else { base_dir.join(path) }

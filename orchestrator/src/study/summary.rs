@@ -156,7 +156,8 @@ pub fn by_condition<'a>(study: &Study, rows: &'a [Row]) -> Vec<(String, Vec<&'a 
 pub fn plot(study: &Study, rows: &[Row]) -> Result<(), Error> {
     let conditions = by_condition(study, rows);
     let labels: Vec<String> = conditions.iter().map(|(l, _)| l.clone()).collect();
-    let quantities: [(&str, fn(&Scores) -> f64); 3] = [
+    type Quantity = (&'static str, fn(&Scores) -> f64);
+    let quantities: [Quantity; 3] = [
         ("best fitness", |s| s.fitness),
         ("speed after start-up (m/s)", |s| s.speed_after_startup_mps),
         ("effort E (N·m·s)", |s| s.effort_nms),
