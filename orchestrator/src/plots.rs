@@ -59,6 +59,17 @@ fn range_of<'a>(values: impl Iterator<Item = &'a f64>) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
+/// The series' legend, in the upper right corner of every figure.
+fn draw_legend<'a, 'b: 'a>(chart: &mut ChartContext<'a, BitMapBackend<'b>, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>) -> Result<(), String> {
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()
+        .map_err(|e| e.to_string())
+}
+
 fn draw_panel(area: &DrawingArea<BitMapBackend<'_>, Shift>, panel: &Panel<'_>) -> Result<(), String> {
     let (x0, x1) = range_of(panel.lines.iter().flat_map(|l| l.x.iter()));
     let (y0, y1) = range_of(panel.lines.iter().flat_map(|l| l.y.iter()));
@@ -101,13 +112,7 @@ fn draw_panel(area: &DrawingArea<BitMapBackend<'_>, Shift>, panel: &Panel<'_>) -
             .label(line.label.clone())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], ShapeStyle::from(&color).stroke_width(2)));
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .position(SeriesLabelPosition::UpperRight)
-        .draw()
-        .map_err(|e| e.to_string())?;
+    draw_legend(&mut chart)?;
     Ok(())
 }
 
@@ -352,13 +357,7 @@ pub fn ground_force(path: &Path, title: &str, forces: &crate::gait::FilteredForc
             .map_err(|e| to_error(e.to_string()))?
             .label("second peak (push-off)")
             .legend(|(x, y)| Circle::new((x + 9, y), 4, BLACK.filled()));
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()
-            .map_err(|e| to_error(e.to_string()))?;
+        draw_legend(&mut chart).map_err(&to_error)?;
     }
     root.present().map_err(|e| to_error(e.to_string()))?;
     Ok(())
@@ -705,13 +704,7 @@ pub fn torque_speed(path: &Path, title: &str, recorder: &Recorder, envelopes: &[
                     .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], BLACK.stroke_width(2)));
             }
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()
-            .map_err(|e| to_error(e.to_string()))?;
+        draw_legend(&mut chart).map_err(&to_error)?;
     }
     root.present().map_err(|e| to_error(e.to_string()))?;
     Ok(())
