@@ -25,7 +25,24 @@ pub struct ExoSegment {
     pub inertia: f64,
 }
 
+/// The parts by their FMU names (`exo.<part>.*`), in [`ExoParams::part_mut`]'s order.
+pub const PARTS: [&str; 4] = ["pelvis", "thigh", "shank", "foot"];
+
+/// A part's fields by their FMU names (`exo.<part>.<field>`), in [`ExoSegment::field_mut`]'s order.
+pub const FIELDS: [&str; 4] = ["mass", "com_x", "com_y", "inertia"];
+
 impl ExoSegment {
+    /// Field `i` of [`FIELDS`], `None` past the end.
+    pub fn field_mut(&mut self, i: usize) -> Option<&mut f64> {
+        match i {
+            0 => Some(&mut self.mass),
+            1 => Some(&mut self.com_x),
+            2 => Some(&mut self.com_y),
+            3 => Some(&mut self.inertia),
+            _ => None,
+        }
+    }
+
     /// Whether the part has neither mass nor inertia (its centre of mass then means nothing).
     pub fn is_none(&self) -> bool {
         self.mass == 0.0 && self.inertia == 0.0
@@ -47,6 +64,22 @@ pub struct ExoParams {
 }
 
 impl ExoParams {
+    /// Part `i` of [`PARTS`], `None` past the end.
+    pub fn part_mut(&mut self, i: usize) -> Option<&mut ExoSegment> {
+        match i {
+            0 => Some(&mut self.pelvis),
+            1 => Some(&mut self.thigh),
+            2 => Some(&mut self.shank),
+            3 => Some(&mut self.foot),
+            _ => None,
+        }
+    }
+
+    /// The value `exo.<part>.<field>` by ([`PARTS`], [`FIELDS`]) index.
+    pub fn value_mut(&mut self, part: usize, field: usize) -> Option<&mut f64> {
+        self.part_mut(part)?.field_mut(field)
+    }
+
     /// The whole exoskeleton's mass (kg): the pelvis part and both legs' parts.
     pub fn total_mass(&self) -> f64 {
         self.pelvis.mass + 2.0 * (self.thigh.mass + self.shank.mass + self.foot.mass)

@@ -159,9 +159,9 @@ impl Subject {
         let sets = |name: &str| self.body.contains_key(name);
         let mut exo = fmu_body::exo::ExoParams::default();
         let mut sets_exo = false;
-        for (part, segment) in [("pelvis", &mut exo.pelvis), ("thigh", &mut exo.thigh), ("shank", &mut exo.shank), ("foot", &mut exo.foot)] {
-            for (field, slot) in [("mass", &mut segment.mass), ("com_x", &mut segment.com_x), ("com_y", &mut segment.com_y), ("inertia", &mut segment.inertia)] {
-                if let Some(&value) = self.body.get(&format!("exo.{part}.{field}")) {
+        for (p, part) in fmu_body::exo::PARTS.iter().enumerate() {
+            for (f, field) in fmu_body::exo::FIELDS.iter().enumerate() {
+                if let (Some(&value), Some(slot)) = (self.body.get(&format!("exo.{part}.{field}")), exo.value_mut(p, f)) {
                     *slot = value;
                     sets_exo = true;
                 }

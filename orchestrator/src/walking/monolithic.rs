@@ -71,8 +71,8 @@ enum BodyVar {
     Ground(usize),
     /// `subject.height` (0) or `subject.mass` (1).
     Subject(usize),
-    /// Exoskeleton parameter `exo.<part>.<field>`, (part, field) in [`EXO_PARTS`] and
-    /// [`EXO_FIELDS`] order.
+    /// Exoskeleton parameter `exo.<part>.<field>`, (part, field) in [`fmu_body::exo::PARTS`] and
+    /// [`fmu_body::exo::FIELDS`] order.
     Exo(usize, usize),
     /// Initial coordinate `q0[i]` (parameter).
     Q0(usize),
@@ -132,29 +132,6 @@ fn ground_field(params: &mut BodyParams, i: usize) -> Option<&mut f64> {
         4 => &mut g.patch_x0,
         5 => &mut g.patch_x1,
         6 => &mut g.patch_friction,
-        _ => return None,
-    })
-}
-
-/// The exoskeleton's parts and their fields (`exo.<part>.<field>`), as the FMU names them.
-const EXO_PARTS: [&str; 4] = ["pelvis", "thigh", "shank", "foot"];
-const EXO_FIELDS: [&str; 4] = ["mass", "com_x", "com_y", "inertia"];
-
-/// Exoskeleton parameter (`part`, `field`) of [`EXO_PARTS`] and [`EXO_FIELDS`].
-fn exo_field(params: &mut BodyParams, part: usize, field: usize) -> Option<&mut f64> {
-    let e = &mut params.exo;
-    let segment = match part {
-        0 => &mut e.pelvis,
-        1 => &mut e.thigh,
-        2 => &mut e.shank,
-        3 => &mut e.foot,
-        _ => return None,
-    };
-    Some(match field {
-        0 => &mut segment.mass,
-        1 => &mut segment.com_x,
-        2 => &mut segment.com_y,
-        3 => &mut segment.inertia,
         _ => return None,
     })
 }
@@ -256,8 +233,8 @@ impl BodyCore {
         }
         add("subject.height".into(), BodyVar::Subject(0), Parameter, VarType::Real);
         add("subject.mass".into(), BodyVar::Subject(1), Parameter, VarType::Real);
-        for (part, part_name) in EXO_PARTS.iter().enumerate() {
-            for (field, field_name) in EXO_FIELDS.iter().enumerate() {
+        for (part, part_name) in fmu_body::exo::PARTS.iter().enumerate() {
+            for (field, field_name) in fmu_body::exo::FIELDS.iter().enumerate() {
                 add(format!("exo.{part_name}.{field_name}"), BodyVar::Exo(part, field), Parameter, VarType::Real);
             }
         }
@@ -372,7 +349,7 @@ impl Slave for BodyCore {
                     Some(field) => *field = v,
                     None => return Err(self.error("set", format!("no ground parameter {i}"))),
                 },
-                (BodyVar::Exo(part, field), Value::Real(v)) => match exo_field(&mut self.params, part, field) {
+                (BodyVar::Exo(part, field), Value::Real(v)) => match self.params.exo.value_mut(part, field) {
                     Some(slot) => *slot = v,
                     None => return Err(self.error("set", format!("no exoskeleton parameter ({part}, {field})"))),
                 },
@@ -463,7 +440,7 @@ impl Slave for BodyCore {
                 }
                 BodyVar::Exo(part, field) => {
                     let mut params = body.model().params;
-                    exo_field(&mut params, part, field).map_or(f64::NAN, |v| *v)
+                    params.exo.value_mut(part, field).map_or(f64::NAN, |v| *v)
                 }
                 BodyVar::Q0(i) => self.q0[i],
                 BodyVar::Qd0(i) => self.qd0[i],
