@@ -117,7 +117,7 @@ impl ExoParams {
                 ("com_x", e.com_x, None),
                 ("com_y", e.com_y, None),
             ] {
-                let low = lowest.is_some_and(|low| !(value >= low));
+                let low = lowest.is_some_and(|low| value < low);
                 if !value.is_finite() || low {
                     let reason = if lowest.is_some() { "must be finite and >= 0 (0: none)" } else { "must be finite" };
                     return Err(error(field, value, reason.to_string()));

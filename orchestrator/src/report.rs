@@ -145,13 +145,8 @@ pub fn best_gait(
     let gait = crate::gait::analyse(&recorder, normative, &crate::gait::GaitOptions::default())?;
     print_gait(&gait);
     // The overlay is aligned on the steady cycle's heel strike, at its stride time; without a
-    // steady cycle, at the CPG's period (its optimised frequency, else the controller's 1 Hz).
-    let frequency = objective
-        .parameter_names()
-        .iter()
-        .position(|name| name == crate::walking::objective::FREQUENCY_PARAMETER)
-        .and_then(|i| position.get(i).copied())
-        .unwrap_or(1.0);
+    // steady cycle, at the CPG's period (its optimised or fixed frequency, else the controller's 1 Hz).
+    let frequency = objective.parameter_value(crate::walking::objective::FREQUENCY_PARAMETER, position).unwrap_or(1.0);
     let (period, heel_strike) = match gait.cycle.as_ref() {
         Some(c) => (c.duration_s, c.start_s),
         None => (1.0 / frequency, crate::plots::first_heel_strike(&recorder, 1.0, 50.0).unwrap_or(0.0)),

@@ -171,6 +171,10 @@ fn fmu_whose_binary_exports_no_fmi_function() {
 fn command_line_mistake_exits_2() {
     let (code, _) = run(&["simulate", "--step", "fast"]);
     assert_eq!(code, Some(2));
+    for (fix, needle) in [("cpg.frequency", "expected NAME=VALUE"), ("cpg.coupling=strong", "\"strong\" is not a number")] {
+        let (code, stderr) = run(&["optimize", "--fix", fix]);
+        assert!(code == Some(2) && stderr.contains(needle), "--fix {fix}: {stderr}");
+    }
 }
 
 /// A check-step ratio outside (0, 1) is refused before anything runs, and leaves no run
@@ -204,12 +208,13 @@ fn raw_coordinates_without_spso2011() {
     assert!(!run_dir.exists(), "{} was created", run_dir.display());
 }
 
-/// A speed the walker cannot be asked for, an empty CPG frequency range, and a speed or force
-/// limit given to a fitness that has none: clear errors before a run directory exists.
+/// A speed the walker cannot be asked for, an empty CPG frequency range, a speed or force
+/// limit given to a fitness that has none, and bad `--fix` values: clear errors before a run
+/// directory exists.
 #[test]
 fn bad_gait_requests_are_refused_before_anything_is_written() {
     let dir = tempfile::tempdir().expect("tempdir");
-    let cases: [(&[&str], &[&str]); 7] = [
+    let cases: [(&[&str], &[&str]); 9] = [
         (&["--fitness", "effort", "--speed=-1"], &["requested speed -1", "(0, 3]"]),
         (&["--fitness", "effort", "--speed", "3.5"], &["requested speed 3.5", "(0, 3]"]),
         (&["--fitness", "effort", "--speed", "0"], &["requested speed 0"]),
@@ -217,6 +222,8 @@ fn bad_gait_requests_are_refused_before_anything_is_written() {
         (&["--fitness", "effort", "--frequency-bounds", "0.8,0.8"], &["non-empty"]),
         (&["--fitness", "eq10", "--speed", "1.1"], &["--speed applies to --fitness effort"]),
         (&["--fitness", "eq10", "--grf-limit", "1.4"], &["--grf-limit applies to --fitness effort"]),
+        (&["--fix", "cpg.coupling=2", "--fix", "cpg.coupling=3"], &["--fix cpg.coupling is given twice"]),
+        (&["--fix", "hip.stifness.value[1]=100"], &["hip.stifness.value[1]", "hip.stiffness.value[1]"]),
     ];
     for (i, (extra, needles)) in cases.iter().enumerate() {
         let run_dir = dir.path().join(format!("run-{i}"));

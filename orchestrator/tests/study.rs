@@ -107,7 +107,9 @@ fn bad_study_files_are_refused_before_anything_runs() {
         ("[grid]\nthreads = [1, 2]\n", "the study sets --threads itself"),
         ("[grid]\nsubject = [\"missing.toml\"]\n", "missing.toml"),
         ("[grid]\n\"body.exo.thigh.mass\" = [-1]\n", "exo.thigh.mass"),
-        ("[grid]\n\"controller.cpg.frequency\" = [1]\n", "controller parameters are what optimize tunes"),
+        ("[grid]\n\"controller.cpg.frequncy\" = [1]\n", "cpg.frequency"),
+        ("[grid]\n\"controller.knee.stiffness.value[2]\" = [1e6]\n", "outside the range"),
+        ("[grid]\n\"controller.cpg.coupling\" = [\"strong\"]\n", "a controller parameter is a number"),
         ("[grid]\nseed = [1, \"1\"]\n", "share the name"),
         ("[grid]\nfitness = [\"eq11\"]\n", "eq11"),
         ("[gird]\nseed = [1]\n", "unknown field"),
@@ -117,5 +119,27 @@ fn bad_study_files_are_refused_before_anything_runs() {
         let stderr = String::from_utf8_lossy(&output.stderr);
         assert!(!output.status.success() && stderr.contains(needle), "{text}: {stderr}");
         assert!(!dir.path().join("out").exists(), "{text}: wrote something");
+    }
+}
+
+/// A controller parameter as an axis: each run holds it (`optimize --fix`), the search leaves
+/// it out (the effort fitness would tune `cpg.frequency`), config.json records it and
+/// best/params.json replays it.
+#[test]
+fn a_controller_parameter_axis_holds_it_in_each_run() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let text = "[base]\nfitness = \"effort\"\nparticles = 4\niterations = 3\nin-process = true\nstop-time = 1.5\n\
+                [grid]\n\"controller.cpg.frequency\" = [0.8, 1.1]\n";
+    std::fs::write(dir.path().join("study.toml"), text).expect("write");
+    let output = study(dir.path(), "out");
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    for frequency in [0.8, 1.1] {
+        let run = dir.path().join(format!("out/runs/controller.cpg.frequency={frequency}"));
+        let json = |file: &str| -> serde_json::Value { serde_json::from_slice(&read(&run.join(file))).expect("json") };
+        assert_eq!(json("config.json")["objective"]["fixed"]["cpg.frequency"], frequency);
+        assert_eq!(json("best/params.json")["cpg.frequency"], frequency);
+        let best = json("best.json");
+        let position = best["position"].as_array().expect("the best position");
+        assert_eq!(position.len(), 72, "the knots alone are searched");
     }
 }

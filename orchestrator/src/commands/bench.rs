@@ -375,6 +375,7 @@ pub fn run(args: BenchArgs) -> Result<(), Error> {
         grf_limit,
         robust: None,
         closed_loop: false,
+        fixed: Default::default(),
         subject: None,
     };
     // Refused options fail before any output directory exists.

@@ -104,7 +104,7 @@ fn initial_position(objective: &crate::walking::objective::WalkingObjective, pat
     let names = objective.parameter_names();
     for (name, _) in crate::walking::objective::CLOSED_LOOP_PARAMETERS.iter().filter(|(n, _)| n.ends_with(".gain")) {
         let gain = object.get(*name).and_then(serde_json::Value::as_f64).unwrap_or(0.0);
-        if gain != 0.0 && !names.iter().any(|n| n == name) {
+        if gain != 0.0 && !names.iter().any(|n| n == name) && !objective.settings.fixed.contains_key(*name) {
             return Err(bad(format!("{name} = {gain}: a closed-loop gait; add --closed-loop to optimise its feedback")));
         }
     }
@@ -148,6 +148,17 @@ fn initial_position(objective: &crate::walking::objective::WalkingObjective, pat
     Ok(position)
 }
 
+/// `--fix`'s values by name; a name given twice is refused (which would win is not obvious).
+fn fixed_parameters(given: &[(String, f64)]) -> Result<std::collections::BTreeMap<String, f64>, Error> {
+    let mut fixed = std::collections::BTreeMap::new();
+    for (name, value) in given {
+        if fixed.insert(name.clone(), *value).is_some() {
+            return Err(Error::Usage(format!("--fix {name} is given twice")));
+        }
+    }
+    Ok(fixed)
+}
+
 /// The optimiser `optimize` uses for `fitness` unless `--optimizer` says otherwise: the better on
 /// each in the comparison of docs/gaits.md (8 seeds, 18,000 evaluations). With the effort
 /// fitness CMA-ES's best was better for 7 seeds of 8 (median −6.6 against the swarm's −67.3,
@@ -170,6 +181,16 @@ fn parse_bounds(text: &str) -> Result<(f64, f64), String> {
         },
         _ => Err(format!("{text:?}: expected LO,HI (Hz), e.g. 0.5,1.3")),
     }
+}
+
+/// `NAME=VALUE` with a number (a name's existence and the value's range are checked by the
+/// objective).
+fn parse_fixed(text: &str) -> Result<(String, f64), String> {
+    let (name, value) = text
+        .split_once('=')
+        .ok_or_else(|| format!("{text:?}: expected NAME=VALUE, e.g. cpg.frequency=0.9"))?;
+    let value = value.trim().parse::<f64>().map_err(|_| format!("{text:?}: {value:?} is not a number"))?;
+    Ok((name.trim().to_owned(), value))
 }
 
 /// `orchestrator optimize`.
@@ -227,6 +248,12 @@ pub struct OptimizeArgs {
     /// values), recorded in the run's config.json [default: 1.80 m, 75 kg, no exoskeleton mass].
     #[arg(long)]
     pub subject: Option<PathBuf>,
+    /// Hold a controller parameter at a value (repeatable; `NAME=VALUE`, a name as
+    /// `orchestrator inspect controller.fmu` lists it): set in every run and, if the search
+    /// would tune it, left out of the search; recorded in the run's config.json and written to
+    /// best/params.json. E.g. `--fix cpg.frequency=0.9` or `--fix cpg.coupling=2`.
+    #[arg(long = "fix", value_name = "NAME=VALUE", value_parser = parse_fixed)]
+    pub fixed: Vec<(String, f64)>,
     /// Evaluate on every rank of an MPI job (`mpirun -n N orchestrator optimize --mpi …`; a
     /// build with the Cargo feature `mpi`): rank 0 runs the optimiser and its run directory,
     /// every rank evaluates on `--threads` threads of its own; the same result bit for bit as
@@ -525,6 +552,12 @@ fn prepare(args: &OptimizeArgs) -> Result<Prepared, Error> {
                     path.display()
                 )));
             }
+            if !args.fixed.is_empty() {
+                return Err(Error::Usage(format!(
+                    "--fix cannot change a resumed run: {} continues with the parameters it started with",
+                    path.display()
+                )));
+            }
             let settings: ObjectiveSettings = serde_json::from_value(config.objective.clone()).map_err(|e| {
                 Error::Optimize(format!("{}: the objective settings cannot be read: {e}", path.display()))
             })?;
@@ -548,6 +581,7 @@ fn prepare(args: &OptimizeArgs) -> Result<Prepared, Error> {
                 },
                 closed_loop: args.closed_loop,
                 subject: args.subject.as_deref().map(crate::subject::Subject::from_file).transpose()?,
+                fixed: fixed_parameters(&args.fixed)?,
             };
             // The objective first: bad settings leave no empty run directory behind.
             let objective = WalkingObjective::new(settings)?;

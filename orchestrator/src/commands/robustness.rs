@@ -99,6 +99,7 @@ pub fn run(args: RobustnessArgs) -> Result<(), Error> {
         grf_limit: None,
         robust: None,
         closed_loop: false,
+        fixed: Default::default(),
         subject: args.subject.as_deref().map(crate::subject::Subject::from_file).transpose()?,
     };
     let mut system = objective.system()?;

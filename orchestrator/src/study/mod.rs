@@ -14,10 +14,13 @@
 //! subject = ["default", "subjects/small.toml"]   # "default": no --subject
 //! "body.exo.thigh.mass" = [0, 3]                  # any body parameter (a subject file's [body])
 //! exoskeleton = ["indego", "rewalk"]              # as are height, mass, exoskeleton_mass
+//! "controller.cpg.frequency" = [0.8, 0.9]         # any controller parameter, held (--fix)
 //! ```
 //!
 //! Every axis is an option of `orchestrator optimize`, `subject` (a subject file or `default`),
-//! a subject file's `height`, `mass`, `exoskeleton` or `exoskeleton_mass`, or `body.<parameter>`. A run is named by its axis values (`seed=1_speed=1.1_…`) and lives in
+//! a subject file's `height`, `mass`, `exoskeleton` or `exoskeleton_mass`, `body.<parameter>`,
+//! or `controller.<parameter>` (held at the value in every run: `optimize --fix`, so left out
+//! of the search if it would tune it). A run is named by its axis values (`seed=1_speed=1.1_…`) and lives in
 //! `<out>/runs/<name>/`. Starting the study again skips a finished run (its `best/summary.json`
 //! exists), resumes an unfinished one (`--resume`) and starts the others; `study.json` records
 //! the study's axes so that a different study in the same directory is refused. At the end (and
@@ -168,11 +171,6 @@ impl Study {
             if RESERVED.contains(&key.as_str()) {
                 return Err(bad(format!("{key:?}: the study sets --{key} itself for every run")));
             }
-            if key.starts_with("controller.") {
-                return Err(bad(format!(
-                    "{key:?}: controller parameters are what optimize tunes; a study can vary optimize's options, the subject and body.<parameter>"
-                )));
-            }
         }
         let axes: Vec<String> = file.grid.keys().cloned().collect();
         let mut runs = Vec::new();
@@ -200,7 +198,7 @@ impl Study {
                 });
                 options.push((axis.clone(), value.clone()));
             }
-            let name = values.iter().map(|v| format!("{}={}", v.axis, v.label)).collect::<Vec<_>>().join("_");
+            let name = values.iter().map(|v| format!("{}={}", axis_label(&v.axis), v.label)).collect::<Vec<_>>().join("_");
             let dir = out_dir.join("runs").join(&name);
             let generated = out_dir.join("subjects").join(format!("{name}.toml"));
             let (options, generated_subject) = command_line(&options, base_dir, &generated).map_err(|m| bad(format!("run {name}: {m}")))?;
@@ -281,6 +279,13 @@ fn label(axis: &str, value: &toml::Value) -> String {
     text.chars().map(|c| if c.is_ascii_alphanumeric() || ".-+".contains(c) { c } else { '-' }).collect()
 }
 
+/// An axis's part of a run's name: the axis with anything but letters, digits, `.`, `-`, `+`
+/// and `_` replaced by `-` (`controller.knee.stiffness.value[2]` has brackets, which shells
+/// take for patterns).
+fn axis_label(axis: &str) -> String {
+    axis.chars().map(|c| if c.is_ascii_alphanumeric() || ".-+_".contains(c) { c } else { '-' }).collect()
+}
+
 /// A run's generated subject file: its path and text.
 type GeneratedSubject = Option<(PathBuf, String)>;
 
@@ -316,6 +321,17 @@ fn command_line(options: &[(String, toml::Value)], base_dir: &Path, generated: &
                 other => return Err(format!("{key} = {other}: a body parameter is a number")),
             };
             body.insert(parameter.to_owned(), toml::Value::Float(number));
+            continue;
+        }
+        if let Some(parameter) = key.strip_prefix("controller.") {
+            let number = match value {
+                toml::Value::Float(x) => *x,
+                toml::Value::Integer(i) => *i as f64,
+                other => return Err(format!("{key} = {other}: a controller parameter is a number")),
+            };
+            // An unknown name or a value out of range fails before anything runs.
+            crate::walking::objective::check_fixed(parameter, number, None)?;
+            args.extend(["--fix".to_owned(), format!("{parameter}={number}")]);
             continue;
         }
         if key == "subject" {

@@ -7,6 +7,7 @@
 //! `fmi2Reset` between particles. An evaluation is a pure function of the position, so the
 //! optimisation is bit-identical for any number of threads.
 
+use std::collections::BTreeMap;
 use std::path::PathBuf;
 
 use serde::{Deserialize, Serialize};
@@ -65,6 +66,11 @@ pub struct ObjectiveSettings {
     /// default subject, no exoskeleton mass. Absent from older run directories.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub subject: Option<crate::subject::Subject>,
+    /// `optimize --fix NAME=VALUE` (a study's `controller.<name>` axis): controller parameters
+    /// held at these values in every run; one the search would tune is left out of it. Absent
+    /// from older run directories.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub fixed: BTreeMap<String, f64>,
 }
 
 /// The closed-loop CPG's parameters that `--closed-loop` optimises (docs/closed-loop-cpg.md),
@@ -117,6 +123,13 @@ impl ObjectiveSettings {
             controller.parameters.insert("cpg.adapt.frequency_min".into(), toml::Value::Float(lo));
             controller.parameters.insert("cpg.adapt.frequency_max".into(), toml::Value::Float(hi));
         }
+        if let Some(controller) = description.fmu.get_mut("controller") {
+            // Last, so that a fixed value wins over the settings above; an unknown name is
+            // refused by the system's checks below, with the names it may have meant.
+            for (name, &value) in &self.fixed {
+                controller.parameters.insert(name.clone(), toml::Value::Float(value));
+            }
+        }
         Ok(if self.in_process {
             resolve(&description, monolithic::walking_interfaces())?
         } else {
@@ -159,7 +172,13 @@ impl WalkingObjective {
                 )));
             }
         }
+        for (name, &value) in &settings.fixed {
+            check_fixed(name, value, settings.frequency_bounds).map_err(Error::Usage)?;
+        }
         let system = settings.system()?;
+        if parameter_names(&settings).is_empty() {
+            return Err(Error::Usage("--fix holds every optimised parameter: nothing is left to optimise".into()));
+        }
         if let Some(robust) = &settings.robust {
             // Each case must be one this body can take: refused now, not scored worst later.
             if robust.cases.is_empty() {
@@ -179,7 +198,16 @@ impl WalkingObjective {
 
     /// The optimised controller parameters' names, in the position's order.
     pub fn parameter_names(&self) -> Vec<String> {
-        parameter_names(self.settings.frequency_bounds.is_some(), self.settings.closed_loop)
+        parameter_names(&self.settings)
+    }
+
+    /// The value of controller parameter `name` in the runs of `position`: optimised, fixed
+    /// (`--fix`), or `None` where the controller's own start value holds.
+    pub fn parameter_value(&self, name: &str, position: &[f64]) -> Option<f64> {
+        match self.parameter_names().iter().position(|n| n == name) {
+            Some(i) => position.get(i).copied(),
+            None => self.settings.fixed.get(name).copied(),
+        }
     }
 
     /// A fresh evaluator (FMUs or cores) for the calling thread.
@@ -202,14 +230,13 @@ impl WalkingObjective {
 
     /// The position as a JSON object keyed by controller parameter names (the format of
     /// `--params`): the 72 knot coordinates, then `cpg.frequency` and the closed-loop
-    /// parameters where optimised.
+    /// parameters where optimised, then the fixed ones (`--fix`), so that the file replays
+    /// the runs' controller as it was.
     pub fn named_parameters(&self, position: &[f64]) -> serde_json::Value {
-        let map: serde_json::Map<String, serde_json::Value> = self
-            .parameter_names()
-            .iter()
-            .zip(position)
-            .map(|(name, &value)| (name.clone(), serde_json::json!(value)))
-            .collect();
+        let optimised = self.parameter_names().into_iter().zip(position.iter().copied());
+        let fixed = self.settings.fixed.iter().map(|(name, &value)| (name.clone(), value));
+        let map: serde_json::Map<String, serde_json::Value> =
+            optimised.chain(fixed).map(|(name, value)| (name, serde_json::json!(value))).collect();
         serde_json::Value::Object(map)
     }
 }
@@ -219,12 +246,12 @@ impl optim::Objective for WalkingObjective {
     type Error = WorkerError;
 
     fn bounds(&self) -> Vec<(f64, f64)> {
-        let mut bounds = monolithic::controller_parameter_bounds();
-        bounds.extend(self.settings.frequency_bounds);
-        if self.settings.closed_loop {
-            bounds.extend(CLOSED_LOOP_PARAMETERS.iter().map(|(_, b)| *b));
-        }
-        bounds
+        let fixed = &self.settings.fixed;
+        search_space(self.settings.frequency_bounds, self.settings.closed_loop)
+            .into_iter()
+            .filter(|(name, _)| !fixed.contains_key(name))
+            .map(|(_, bounds)| bounds)
+            .collect()
     }
 
     fn metric_names(&self) -> Vec<String> {
@@ -402,17 +429,50 @@ fn run_at(worker: &mut WalkingEvaluator, x: &[f64], step: f64, fitness: FitnessK
     }
 }
 
-/// The knot coordinates' names, then [`FREQUENCY_PARAMETER`] if `with_frequency`, then
-/// [`CLOSED_LOOP_PARAMETERS`] if `closed_loop`.
-fn parameter_names(with_frequency: bool, closed_loop: bool) -> Vec<String> {
-    let mut names = monolithic::controller_parameter_names().to_vec();
-    if with_frequency {
-        names.push(FREQUENCY_PARAMETER.to_owned());
+/// Whether controller parameter `name` may be held at `value` (`--fix`, a study's
+/// `controller.<name>` axis): a settable parameter of the controller (checked against the
+/// in-process controller, whose variables are the FMU's), a finite value, and within the
+/// bounds the search gives it if the search may tune it (`cpg.frequency` within
+/// `frequency_bounds`, or the controller's own limits when they are not known yet).
+pub fn check_fixed(name: &str, value: f64, frequency_bounds: Option<(f64, f64)>) -> Result<(), String> {
+    let interfaces = monolithic::walking_interfaces();
+    if let Some(controller) = interfaces.iter().find(|i| i.model_identifier == "controller") {
+        crate::system::settable_variable("controller", controller, name).map_err(|e| format!("--fix {name}: {e}"))?;
     }
+    if !value.is_finite() {
+        return Err(format!("--fix {name}={value}: the value must be finite"));
+    }
+    let frequency = frequency_bounds.unwrap_or(fmu_controller::limits::FREQUENCY_HZ);
+    let space = search_space(Some(frequency), true);
+    match space.iter().find(|(n, _)| n == name) {
+        Some((_, (lo, hi))) if !(*lo..=*hi).contains(&value) => {
+            Err(format!("--fix {name}={value}: outside the range [{lo}, {hi}] the search gives it"))
+        }
+        _ => Ok(()),
+    }
+}
+
+/// The parameters the search may tune, with their bounds: the knot coordinates, then
+/// [`FREQUENCY_PARAMETER`] within `frequency_bounds` if given, then [`CLOSED_LOOP_PARAMETERS`]
+/// if `closed_loop`.
+fn search_space(frequency_bounds: Option<(f64, f64)>, closed_loop: bool) -> Vec<(String, (f64, f64))> {
+    let mut space: Vec<(String, (f64, f64))> =
+        monolithic::controller_parameter_names().iter().cloned().zip(monolithic::controller_parameter_bounds()).collect();
+    space.extend(frequency_bounds.map(|bounds| (FREQUENCY_PARAMETER.to_owned(), bounds)));
     if closed_loop {
-        names.extend(CLOSED_LOOP_PARAMETERS.iter().map(|(name, _)| (*name).to_owned()));
+        space.extend(CLOSED_LOOP_PARAMETERS.iter().map(|(name, bounds)| ((*name).to_owned(), *bounds)));
     }
-    names
+    space
+}
+
+/// The optimised parameters' names, in the position's order: the search space less the fixed
+/// parameters.
+fn parameter_names(settings: &ObjectiveSettings) -> Vec<String> {
+    search_space(settings.frequency_bounds, settings.closed_loop)
+        .into_iter()
+        .map(|(name, _)| name)
+        .filter(|name| !settings.fixed.contains_key(name))
+        .collect()
 }
 
 #[cfg(test)]
@@ -434,6 +494,7 @@ mod tests {
             robust: None,
             closed_loop: false,
             subject: None,
+            fixed: BTreeMap::new(),
         }
     }
 
@@ -524,6 +585,65 @@ mod tests {
         let scored = falls.evaluate(&mut falls.new_worker().expect("worker"), &x);
         assert!(scored.fitness <= -1e6, "{}", scored.fitness);
         assert_eq!(scored.metrics[scored.metrics.len() - 2..], [1.0, 2.0]);
+    }
+
+    /// A fixed optimised parameter leaves the search (its bound too) and every run has it at its
+    /// value: the same score, bit for bit, as the full position with that value in its place;
+    /// a fixed parameter the search does not tune changes the runs; params.json names both.
+    #[test]
+    fn a_fixed_parameter_is_held_in_every_run_and_left_out_of_the_search() {
+        let full = WalkingObjective::new(settings(None)).expect("objective");
+        let names = full.parameter_names();
+        let k = names.iter().position(|n| n == "knee.stiffness.value[2]").expect("a knot value");
+        let mut x = monolithic::default_controller_parameters();
+        x[k] = 123.0;
+        let mut fixed_settings = settings(None);
+        fixed_settings.fixed.insert(names[k].clone(), 123.0);
+        let fixed = WalkingObjective::new(fixed_settings).expect("objective");
+        assert_eq!(fixed.parameter_names().len(), names.len() - 1);
+        assert!(!fixed.parameter_names().contains(&names[k]));
+        let mut bounds = full.bounds();
+        bounds.remove(k);
+        assert_eq!(fixed.bounds(), bounds);
+        let mut reduced = x.clone();
+        reduced.remove(k);
+        let a = full.evaluate(&mut full.new_worker().expect("worker"), &x);
+        let b = fixed.evaluate(&mut fixed.new_worker().expect("worker"), &reduced);
+        assert_eq!((a.fitness.to_bits(), &a.metrics), (b.fitness.to_bits(), &b.metrics));
+        assert_eq!(fixed.named_parameters(&reduced)[&names[k]], 123.0);
+        assert_eq!(fixed.parameter_value(&names[k], &reduced), Some(123.0));
+        assert_eq!(fixed.parameter_value(&names[0], &reduced), Some(reduced[0]));
+
+        let default = monolithic::default_controller_parameters();
+        let mut coupled = settings(None);
+        coupled.fixed.insert("cpg.convergence".into(), 0.5);
+        let coupled = WalkingObjective::new(coupled).expect("objective");
+        assert_eq!(coupled.parameter_names(), names);
+        let c = coupled.evaluate(&mut coupled.new_worker().expect("worker"), &default);
+        let d = full.evaluate(&mut full.new_worker().expect("worker"), &default);
+        assert_ne!(c.metrics, d.metrics, "cpg.convergence = 0.5 should change the run");
+        assert_eq!(coupled.named_parameters(&default)["cpg.convergence"], 0.5);
+    }
+
+    #[test]
+    fn bad_fixed_parameters_are_refused_with_the_reason() {
+        let refused = |name: &str, value: f64| {
+            let mut s = settings(None);
+            s.fixed.insert(name.into(), value);
+            match WalkingObjective::new(s) {
+                Ok(_) => panic!("--fix {name}={value} accepted"),
+                Err(e) => e.to_string(),
+            }
+        };
+        let message = refused("cpg.couplin", 1.0);
+        assert!(message.contains("cpg.couplin") && message.contains("cpg.coupling"), "{message}");
+        let message = refused("knee.stiffness.value[2]", 1e6);
+        assert!(message.contains("outside the range"), "{message}");
+        assert!(refused("cpg.coupling", f64::NAN).contains("finite"));
+        let mut all = settings(None);
+        all.fixed = monolithic::controller_parameter_names().iter().cloned().zip(monolithic::default_controller_parameters()).collect();
+        let message = WalkingObjective::new(all).err().expect("nothing to optimise").to_string();
+        assert!(message.contains("nothing is left to optimise"), "{message}");
     }
 
     #[test]
