@@ -95,8 +95,11 @@ pub struct Cluster {
     /// Rank 0 has shut the other ranks down.
     finished: Cell<bool>,
     stats: Cell<MasterStats>,
-    // Last: MPI_Finalize after everything else is dropped.
-    _universe: mpi::environment::Universe,
+    /// Rank 0 has handed out the objective's setup (or said it has none).
+    setup_sent: Cell<bool>,
+    // Last: MPI_Finalize after everything else is dropped; `None` for a group's cluster
+    // (a communicator within the world's, [`Cluster::share_group_jobs`]).
+    _universe: Option<mpi::environment::Universe>,
 }
 
 /// What rank 0's MPI thread spent on the other ranks' candidates (this process's threads
@@ -150,6 +153,11 @@ impl Cluster {
         }
         universe.set_buffer_size(SEND_BUFFER);
         let world = universe.world();
+        Ok(Self::over(world, timeout, Some(universe)))
+    }
+
+    /// A cluster of the ranks of `world` (MPI's world, or a group's communicator).
+    fn over(world: SimpleCommunicator, timeout: Duration, universe: Option<mpi::environment::Universe>) -> Cluster {
         let size = world.size() as usize;
         let ranks = (0..size).map(|_| RankState::default()).collect();
         let watch = Arc::new(Watch {
@@ -161,20 +169,23 @@ impl Cluster {
         });
         if world.rank() == 0 && size > 1 {
             let watch = Arc::clone(&watch);
-            std::thread::Builder::new()
-                .name("mpi-watchdog".into())
-                .spawn(move || watchdog(&watch, timeout))
-                .map_err(|e| OptimError::io("<thread mpi-watchdog>", e))?;
+            let spawned = std::thread::Builder::new().name("mpi-watchdog".into()).spawn(move || watchdog(watch, timeout));
+            if let Err(e) = spawned {
+                // The MPI thread's own silence checks remain; only a call into MPI that never
+                // returns goes unwatched.
+                eprintln!("warning: MPI rank 0: no watchdog thread ({e})");
+            }
         }
-        Ok(Cluster {
+        Cluster {
             world,
             timeout,
             watch,
             ranks: RefCell::new(ranks),
             finished: Cell::new(false),
             stats: Cell::new(MasterStats::default()),
+            setup_sent: Cell::new(false),
             _universe: universe,
-        })
+        }
     }
 
     /// Rank 0: the cost of the other ranks' candidates so far.
@@ -196,6 +207,7 @@ impl Cluster {
     /// or `None` when rank 0 failed before it had one (it reports the error itself). A
     /// collective call: every other rank must call [`Cluster::receive_setup`].
     pub fn send_setup(&self, setup: Option<&[u8]>) {
+        self.setup_sent.set(true);
         let root = self.world.process_at_rank(0);
         let mut length: i64 = setup.map_or(-1, |s| s.len() as i64);
         root.broadcast_into(&mut length);
@@ -673,7 +685,6 @@ impl Cluster {
             return self.job_loop(&run);
         }
         let queue = Mutex::new(JobQueue { next: 0, jobs, stopped: false });
-        let lock = || queue.lock().unwrap_or_else(PoisonError::into_inner);
         let result = std::thread::scope(|scope| -> Result<()> {
             let (tx, local) = mpsc::channel::<JobEvent>();
             let (run, queue) = (&run, &queue);
@@ -697,63 +708,147 @@ impl Cluster {
                     }
                 })
                 .map_err(|e| OptimError::io("<thread mpi-job>", e))?;
-            let mut open_ranks = self.size() - 1;
-            let mut local_done = false;
-            let mut poll = POLL_MIN;
-            while open_ranks > 0 || !local_done {
-                let mut active = false;
-                while let Some(probed) = self.world.any_process().immediate_matched_probe() {
-                    active = true;
-                    let (bytes, status) = probed.matched_receive_vec::<u8>();
-                    let rank = status.source_rank() as usize;
-                    if status.tag() != JOB_REQUEST {
-                        return Err(malformed(rank, &format!("message of tag {} during the jobs", status.tag())));
-                    }
-                    let mut failed = false;
-                    if let Some((job, end)) = decode_job_end(&bytes).ok_or_else(|| malformed(rank, "job request"))? {
-                        if end == JobEnd::Stopped {
-                            lock().stopped = true;
-                        }
-                        failed = matches!(end, JobEnd::Failed(_));
-                        events(JobEvent::Ended { job, rank, end });
-                    }
-                    let claimed = if failed { None } else { lock().claim() };
-                    match claimed {
-                        Some(job) => {
-                            self.send(rank, JOB, &(job as u64).to_le_bytes());
-                            events(JobEvent::Started { job, rank });
-                        }
-                        None => {
-                            self.send(rank, NO_JOB, &[]);
-                            open_ranks -= 1;
-                        }
-                    }
-                }
-                loop {
-                    match local.try_recv() {
-                        Ok(event) => {
-                            active = true;
-                            events(event);
-                        }
-                        Err(TryRecvError::Empty) => break,
-                        Err(TryRecvError::Disconnected) => {
-                            local_done = true;
-                            break;
-                        }
-                    }
-                }
-                if active {
-                    poll = POLL_MIN;
-                } else {
-                    std::thread::sleep(poll);
-                    poll = (poll * 2).min(JOB_POLL_MAX);
-                }
-            }
-            Ok(())
+            self.job_server(&queue, self.size() - 1, Some(&local), &mut events)
         });
         // Every other rank was told there are no more jobs: nothing to shut down.
         self.finished.set(true);
         result
+    }
+
+    /// As [`Cluster::share_jobs`], but each job runs on a group of up to `group_size` ranks:
+    /// rank 0 hands out the jobs and reports them (it runs none), the other ranks form groups
+    /// of `group_size` consecutive ranks (the last may be smaller). A group's first rank, its
+    /// leader, asks rank 0 for jobs and runs each as `lead(job, cluster)` with rank 0 of
+    /// `cluster` (a fresh cluster of the group's ranks for every job) itself, while the
+    /// group's other ranks run `member(cluster)` on the same cluster (e.g. `serve` what the
+    /// leader hands out). Both run on the calling thread (MPI is called from it alone). A
+    /// collective call; `events` name a job's leader as its rank. Needs 2 ranks at least.
+    pub fn share_group_jobs<L, M>(
+        &self,
+        jobs: usize,
+        group_size: usize,
+        lead: L,
+        member: M,
+        mut events: impl FnMut(JobEvent),
+    ) -> Result<()>
+    where
+        L: Fn(usize, &Cluster) -> JobEnd,
+        M: Fn(&Cluster),
+    {
+        let size = self.size();
+        if group_size == 0 || size < 2 {
+            return Err(OptimError::MpiLaunch(format!(
+                "groups of {group_size} ranks over {size} ranks: rank 0 hands out the jobs, so a job needs at least 2 ranks and a group 1 rank"
+            )));
+        }
+        let rank = self.rank();
+        // Rank 0 is in no group (MPI_UNDEFINED); every other rank's group is its index.
+        let color = if rank == 0 { mpi::topology::Color::undefined() } else { mpi::topology::Color::with_value(((rank - 1) / group_size) as i32) };
+        let group = self.world.split_by_color(color);
+        let Some(group) = group else {
+            let queue = Mutex::new(JobQueue { next: 0, jobs, stopped: false });
+            let result = self.job_server(&queue, (size - 1).div_ceil(group_size), None, &mut events);
+            self.finished.set(true);
+            return result;
+        };
+        // The next job (or none, `u64::MAX`), leader to members: sent, and polled for with
+        // sleeps (a blocking receive would spin a core while the leader replays its best gait).
+        if group.rank() == 0 {
+            let announce = |job: u64| {
+                for member in 1..group.size() {
+                    group.process_at_rank(member).buffered_send_with_tag(&job.to_le_bytes()[..], JOB);
+                }
+            };
+            let served = self.job_loop(&|job| {
+                announce(job as u64);
+                lead(job, &Cluster::over(group.duplicate(), self.timeout, None))
+            });
+            announce(u64::MAX);
+            return served;
+        }
+        let leader = group.process_at_rank(0);
+        loop {
+            let mut poll = POLL_MIN;
+            let (bytes, status) = loop {
+                if let Some(probed) = leader.immediate_matched_probe() {
+                    break probed.matched_receive_vec::<u8>();
+                }
+                std::thread::sleep(poll);
+                poll = (poll * 2).min(JOB_POLL_MAX);
+            };
+            let job = bytes.first_chunk::<8>().map(|b| u64::from_le_bytes(*b));
+            match (status.tag(), job) {
+                (JOB, Some(u64::MAX)) => return Ok(()),
+                (JOB, Some(_)) => member(&Cluster::over(group.duplicate(), self.timeout, None)),
+                _ => return Err(malformed(rank - group.rank() as usize, "job announcement")),
+            }
+        }
+    }
+
+    /// Rank 0: answers the job requests of `open_ranks` ranks (and reports the events of its
+    /// own job thread, `local`) until every one was told there is no job left and the local
+    /// thread has ended.
+    fn job_server(
+        &self,
+        queue: &Mutex<JobQueue>,
+        mut open_ranks: usize,
+        local: Option<&mpsc::Receiver<JobEvent>>,
+        events: &mut impl FnMut(JobEvent),
+    ) -> Result<()> {
+        let lock = || queue.lock().unwrap_or_else(PoisonError::into_inner);
+        let mut local_done = local.is_none();
+        let mut poll = POLL_MIN;
+        while open_ranks > 0 || !local_done {
+            let mut active = false;
+            while let Some(probed) = self.world.any_process().immediate_matched_probe() {
+                active = true;
+                let (bytes, status) = probed.matched_receive_vec::<u8>();
+                let rank = status.source_rank() as usize;
+                if status.tag() != JOB_REQUEST {
+                    return Err(malformed(rank, &format!("message of tag {} during the jobs", status.tag())));
+                }
+                let mut failed = false;
+                if let Some((job, end)) = decode_job_end(&bytes).ok_or_else(|| malformed(rank, "job request"))? {
+                    if end == JobEnd::Stopped {
+                        lock().stopped = true;
+                    }
+                    failed = matches!(end, JobEnd::Failed(_));
+                    events(JobEvent::Ended { job, rank, end });
+                }
+                let claimed = if failed { None } else { lock().claim() };
+                match claimed {
+                    Some(job) => {
+                        self.send(rank, JOB, &(job as u64).to_le_bytes());
+                        events(JobEvent::Started { job, rank });
+                    }
+                    None => {
+                        self.send(rank, NO_JOB, &[]);
+                        open_ranks -= 1;
+                    }
+                }
+            }
+            loop {
+                let Some(local) = local else { break };
+                match local.try_recv() {
+                    Ok(event) => {
+                        active = true;
+                        events(event);
+                    }
+                    Err(TryRecvError::Empty) => break,
+                    Err(TryRecvError::Disconnected) => {
+                        local_done = true;
+                        break;
+                    }
+                }
+            }
+            if active {
+                poll = POLL_MIN;
+            } else {
+                std::thread::sleep(poll);
+                poll = (poll * 2).min(JOB_POLL_MAX);
+            }
+        }
+        Ok(())
     }
 
     /// Ranks other than 0: asks rank 0 for job after job until it has none.
@@ -822,7 +917,13 @@ impl Drop for Cluster {
     /// Rank 0 shuts the other ranks down before MPI is finalised; with a rank lost, the job is
     /// aborted instead (a finalize would wait for it forever).
     fn drop(&mut self) {
-        if self.rank() == 0 && !self.finished.get() && self.finish().is_err() {
+        if self.rank() != 0 || self.finished.get() {
+            return;
+        }
+        if !self.setup_sent.get() {
+            // The other ranks wait for a setup (a group's run that failed before it had one).
+            self.send_setup(None);
+        } else if self.finish().is_err() {
             self.abort(1);
         }
     }
@@ -884,9 +985,13 @@ impl Watch {
 
 /// Rank 0's watchdog: once the armed MPI thread has been stuck for `timeout`, prints which rank
 /// has been silent longest and ends the process (without MPI: `mpirun` then ends the job).
-fn watchdog(watch: &Watch, timeout: Duration) {
+fn watchdog(watch: Arc<Watch>, timeout: Duration) {
     loop {
         std::thread::sleep(HEARTBEAT);
+        // The cluster is gone (a group's cluster lasts one run).
+        if Arc::strong_count(&watch) == 1 {
+            return;
+        }
         let state = watch.lock();
         let stuck = state.polled.elapsed();
         if !(state.armed && stuck > timeout) {

@@ -455,6 +455,25 @@ mod with_mpi {
         assert!(fs::metadata(tmp.path().join("ranks/study.png")).expect("study.png").len() > 5_000);
     }
 
+    /// A study on groups of ranks (`--ranks-per-run 2` on 4 ranks: rank 0 hands out the runs,
+    /// ranks 1-2 and rank 3 run them, each run's evaluations over its group) gives the plain
+    /// study's files, byte for byte.
+    #[test]
+    fn a_study_on_groups_of_ranks_gives_the_plain_studys_files() {
+        let tmp = tempfile::tempdir().expect("tempdir");
+        fs::write(tmp.path().join("study.toml"), STUDY).expect("write");
+        check(&study(tmp.path(), "plain", None).output().expect("study"), "plain study");
+        let mut command = study(tmp.path(), "groups", Some(4));
+        command.args(["--ranks-per-run", "2"]);
+        let output = command.output().expect("study --mpi --ranks-per-run 2");
+        check(&output, "study on groups of 2 of 4 ranks");
+        let stdout = String::from_utf8_lossy(&output.stdout);
+        assert!(stdout.contains("2 groups of up to 2 ranks"), "{stdout}");
+        assert!(stdout.contains("on ranks 1-2") && stdout.contains("on rank 3"), "both groups run runs: {stdout}");
+        assert!(stdout.contains("8 of 8 runs finished"), "{stdout}");
+        assert_same_study(tmp.path(), "plain", "groups");
+    }
+
     /// A study on 2 ranks whose job is ended once a run has finished (the others unfinished or
     /// not started) completes when started again on 2 ranks, with the plain study's files.
     #[test]
@@ -513,7 +532,7 @@ mod with_mpi {
             .expect("mpirun");
         let (stdout, stderr) = (String::from_utf8_lossy(&output.stdout), String::from_utf8_lossy(&output.stderr));
         assert!(!output.status.success(), "{stdout}\n{stderr}");
-        assert!(stderr.contains("MPI rank 1 runs no further run") && stderr.contains("1 of 4 runs failed"), "{stderr}");
+        assert!(stderr.contains("no further run of this study goes to MPI rank 1") && stderr.contains("1 of 4 runs failed"), "{stderr}");
         assert!(stdout.contains("3 of 4 runs finished"), "{stdout}");
         assert!(!stderr.contains("panicked"), "{stderr}");
         let again = Command::new(EXE).args(["study", "study.toml", "--threads", "1", "--out-dir", out]).current_dir(&here).output().expect("study");

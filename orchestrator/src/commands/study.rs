@@ -32,6 +32,13 @@ pub struct StudyArgs {
     /// study's table. The same runs, bit for bit, as without MPI (docs/cluster.md).
     #[arg(long, conflicts_with = "dry_run")]
     pub mpi: bool,
+    /// With --mpi: run each run on a group of this many ranks (its evaluations spread over
+    /// them, as `optimize --mpi` does); rank 0 then only hands out the runs and keeps the
+    /// table, the other ranks form the groups (consecutive ranks; the last group may be
+    /// smaller). 1: whole runs per rank, rank 0 running runs too. Pays on many ranks with few
+    /// runs left (docs/cluster.md).
+    #[arg(long, default_value_t = 1, requires = "mpi")]
+    pub ranks_per_run: usize,
 }
 
 /// Runs the study's runs in order, then writes `study.csv` and `study.png`.
@@ -65,7 +72,7 @@ pub fn run(args: StudyArgs) -> Result<RunEnd, Error> {
             continue;
         }
         println!("[{}/{total}] {}: {}", k + 1, run.name, what(state));
-        match run_one(run, args.threads)? {
+        match run_one(run, args.threads, super::optimize::run)? {
             Ok(RunEnd::Completed) => {}
             Ok(RunEnd::Interrupted) => {
                 end = RunEnd::Interrupted;
@@ -85,14 +92,18 @@ fn what(state: RunState) -> &'static str {
     if state == RunState::Unfinished { "resuming" } else { "optimising" }
 }
 
-/// One run of the study on this process's `threads`, fresh or resumed. The outer error is the
-/// study's (its arguments do not parse); the inner one the run's own failure (an FMU error, a
-/// full disk), reported here and recorded: the other runs go on and the next start tries it
-/// again.
-fn run_one(run: &crate::study::PlannedRun, threads: usize) -> Result<Result<RunEnd, String>, Error> {
+/// One run of the study on this process's `threads`, fresh or resumed, by `optimize` (the
+/// command's own entry, or a group of MPI ranks'). The outer error is the study's (its
+/// arguments do not parse); the inner one the run's own failure (an FMU error, a full disk),
+/// reported here and recorded: the other runs go on and the next start tries it again.
+fn run_one(
+    run: &crate::study::PlannedRun,
+    threads: usize,
+    optimize: impl FnOnce(super::optimize::OptimizeArgs) -> Result<RunEnd, Error>,
+) -> Result<Result<RunEnd, String>, Error> {
     // Checked when the study was read; a resume's arguments are the study's own.
     let optimize_args = parse_optimize(&run.arguments(threads)).map_err(Error::Usage)?;
-    Ok(super::optimize::run(optimize_args).map_err(|error| {
+    Ok(optimize(optimize_args).map_err(|error| {
         eprintln!("error: run {}: {error}", run.name);
         error.to_string()
     }))

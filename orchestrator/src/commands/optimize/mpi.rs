@@ -40,13 +40,15 @@ pub(super) fn run(args: OptimizeArgs) -> Result<RunEnd, Error> {
     if cluster.rank() == 0 {
         root(args, &cluster)
     } else {
-        serve(args, &cluster)
+        serve(args.threads, &cluster)
     }
 }
 
-/// Rank 0: the run as without MPI, its objective's settings sent to the other ranks first.
+/// Rank 0: the run as without MPI, its objective's settings sent to the other ranks first
+/// (also a study's run on a group of ranks, `study --mpi --ranks-per-run K`, whose other ranks
+/// [`serve`]).
 #[cfg(feature = "mpi")]
-fn root(args: OptimizeArgs, cluster: &Cluster) -> Result<RunEnd, Error> {
+pub(crate) fn root(args: OptimizeArgs, cluster: &Cluster) -> Result<RunEnd, Error> {
     let prepared = prepare(&args);
     // The settings as the run directory records them: the other ranks need no file of rank 0's
     // (subject and battery are in them), only the FMUs at the same path.
@@ -70,7 +72,7 @@ fn root(args: OptimizeArgs, cluster: &Cluster) -> Result<RunEnd, Error> {
 /// reports every error, a rank's own included (this rank's exit status stays 0, as `mpirun`
 /// aborts the whole job on any other).
 #[cfg(feature = "mpi")]
-fn serve(args: OptimizeArgs, cluster: &Cluster) -> Result<RunEnd, Error> {
+pub(crate) fn serve(threads: usize, cluster: &Cluster) -> Result<RunEnd, Error> {
     use crate::walking::objective::{ObjectiveSettings, WalkingObjective};
     let Some(setup) = cluster.receive_setup() else {
         return Ok(RunEnd::Completed); // rank 0 failed first and says why
@@ -79,7 +81,7 @@ fn serve(args: OptimizeArgs, cluster: &Cluster) -> Result<RunEnd, Error> {
         .map_err(|e| format!("rank 0's objective settings cannot be read: {e}"))
         .and_then(|settings| WalkingObjective::new(settings).map_err(|e| e.to_string()));
     let served = match &objective {
-        Ok(objective) => cluster.serve(objective, args.threads),
+        Ok(objective) => cluster.serve(objective, threads),
         Err(why) => cluster.decline(why),
     };
     if let Err(e) = served {

@@ -3,7 +3,9 @@
 //! same bytes), and asks rank 0 for the next unfinished run when it is done
 //! (`optim::mpi::Cluster::share_jobs`); rank 0 runs runs too, prepares the study directory
 //! first, prints every start and end and keeps `study.csv` after every run, `study.png` at the
-//! end. The study directory must be the same (shared) directory on every node, as must the
+//! end. With `--ranks-per-run K` the ranks after 0 form groups of K, each running one run at a
+//! time over its ranks as `optimize --mpi` does (`Cluster::share_group_jobs`), and rank 0 only
+//! hands out the runs. The study directory must be the same (shared) directory on every node, as must the
 //! FMUs. Why whole runs and not each run's evaluations over every rank: docs/cluster.md.
 
 #[cfg(feature = "mpi")]
@@ -42,19 +44,33 @@ pub(super) fn run(args: &StudyArgs, study: Study) -> Result<RunEnd, Error> {
         eprintln!("error: MPI rank {}: rank 0's study has other runs than this rank's (the same build and study file on every rank?)", cluster.rank());
         cluster.abort(1);
     }
-    let job = |j: usize| {
-        let run = &study.runs[todo[j]];
-        match run_one(run, args.threads) {
-            Ok(Ok(RunEnd::Completed)) => JobEnd::Done,
-            Ok(Ok(RunEnd::Interrupted)) => JobEnd::Stopped,
-            Ok(Err(error)) => JobEnd::Failed(error),
-            Err(error) => JobEnd::Failed(error.to_string()),
+    let job_end = |ended: Result<Result<RunEnd, String>, Error>| match ended {
+        Ok(Ok(RunEnd::Completed)) => JobEnd::Done,
+        Ok(Ok(RunEnd::Interrupted)) => JobEnd::Stopped,
+        Ok(Err(error)) => JobEnd::Failed(error),
+        Err(error) => JobEnd::Failed(error.to_string()),
+    };
+    let groups = args.ranks_per_run > 1;
+    let job = |j: usize| job_end(run_one(&study.runs[todo[j]], args.threads, crate::commands::optimize::run));
+    // A group's run: its leader runs it over the group's ranks, the others serve it.
+    let lead = |j: usize, group: &Cluster| {
+        job_end(run_one(&study.runs[todo[j]], args.threads, |optimize| crate::commands::optimize::mpi::root(optimize, group)))
+    };
+    let member = |group: &Cluster| {
+        // A failure is the leader's to report (its run ends naming this rank).
+        let _ = crate::commands::optimize::mpi::serve(args.threads, group);
+    };
+    let share = |events: &mut dyn FnMut(JobEvent)| {
+        if groups {
+            cluster.share_group_jobs(todo.len(), args.ranks_per_run, lead, member, events)
+        } else {
+            cluster.share_jobs(todo.len(), job, events)
         }
     };
     if cluster.rank() != 0 {
         // Quiet and status 0 (mpirun aborts the job on any other): rank 0 reports the runs'
         // failures; a rank that cannot go on ends the job.
-        if let Err(e) = cluster.share_jobs(todo.len(), job, |_| {}) {
+        if let Err(e) = share(&mut |_| {}) {
             eprintln!("error: MPI rank {}: {e}", cluster.rank());
             cluster.abort(1);
         }
@@ -65,27 +81,42 @@ pub(super) fn run(args: &StudyArgs, study: Study) -> Result<RunEnd, Error> {
             println!("[{}/{total}] {}: finished before, skipped", k + 1, run.name);
         }
     }
-    println!("MPI: {} ranks, each running whole runs on its own threads ({} runs to do)", cluster.size(), todo.len());
+    let size = cluster.size();
+    if groups {
+        let count = (size - 1).div_ceil(args.ranks_per_run);
+        println!(
+            "MPI: {size} ranks: rank 0 hands out the runs, {count} groups of up to {} ranks each run one at a time ({} runs to do)",
+            args.ranks_per_run,
+            todo.len()
+        );
+    } else {
+        println!("MPI: {size} ranks, each running whole runs on its own threads ({} runs to do)", todo.len());
+    }
+    // Where a run went: its rank, or its group's ranks.
+    let ranks = |rank: usize| {
+        let last = (rank + args.ranks_per_run).min(size) - 1;
+        if last > rank { format!("ranks {rank}-{last}") } else { format!("rank {rank}") }
+    };
     // Before any run starts: a run's own start changes its state.
     let doing: Vec<&str> = todo.iter().map(|&k| what(study.runs[k].state())).collect();
     let mut failures: Vec<(String, String)> = Vec::new();
     let mut end = RunEnd::Completed;
     let mut table_error: Option<Error> = None;
-    let shared = cluster.share_jobs(todo.len(), job, |event| match event {
+    let shared = share(&mut |event| match event {
         JobEvent::Started { job, rank } => {
             let (k, run) = (todo[job], &study.runs[todo[job]]);
-            println!("[{}/{total}] {}: {} on rank {rank}", k + 1, run.name, doing[job]);
+            println!("[{}/{total}] {}: {} on {}", k + 1, run.name, doing[job], ranks(rank));
         }
         JobEvent::Ended { job, rank, end: how } => {
             let (k, run) = (todo[job], &study.runs[todo[job]]);
             match how {
-                JobEnd::Done => println!("[{}/{total}] {}: done on rank {rank}", k + 1, run.name),
+                JobEnd::Done => println!("[{}/{total}] {}: done on {}", k + 1, run.name, ranks(rank)),
                 JobEnd::Stopped => end = RunEnd::Interrupted,
                 JobEnd::Failed(error) => {
                     if rank != 0 {
-                        eprintln!("error: run {} (MPI rank {rank}): {error}", run.name);
+                        eprintln!("error: run {} (MPI {}): {error}", run.name, ranks(rank));
                     }
-                    eprintln!("MPI rank {rank} runs no further run of this study (a failing node would fail them all); the others take its share");
+                    eprintln!("no further run of this study goes to MPI {} (a failing node would fail them all); the others take its share", ranks(rank));
                     failures.push((run.name.clone(), error));
                 }
             }
