@@ -95,6 +95,9 @@ pub struct Cluster {
     /// Rank 0 has shut the other ranks down.
     finished: Cell<bool>,
     stats: Cell<MasterStats>,
+    /// The world rank of this cluster's rank 0 (a group's ranks are consecutive world ranks),
+    /// so that messages name ranks as `mpirun` numbers them.
+    first_rank: usize,
     /// Rank 0 has handed out the objective's setup (or said it has none).
     setup_sent: Cell<bool>,
     // Last: MPI_Finalize after everything else is dropped; `None` for a group's cluster
@@ -153,11 +156,11 @@ impl Cluster {
         }
         universe.set_buffer_size(SEND_BUFFER);
         let world = universe.world();
-        Ok(Self::over(world, timeout, Some(universe)))
+        Ok(Self::over(world, 0, timeout, Some(universe)))
     }
 
     /// A cluster of the ranks of `world` (MPI's world, or a group's communicator).
-    fn over(world: SimpleCommunicator, timeout: Duration, universe: Option<mpi::environment::Universe>) -> Cluster {
+    fn over(world: SimpleCommunicator, first_rank: usize, timeout: Duration, universe: Option<mpi::environment::Universe>) -> Cluster {
         let size = world.size() as usize;
         let ranks = (0..size).map(|_| RankState::default()).collect();
         let watch = Arc::new(Watch {
@@ -169,7 +172,7 @@ impl Cluster {
         });
         if world.rank() == 0 && size > 1 {
             let watch = Arc::clone(&watch);
-            let spawned = std::thread::Builder::new().name("mpi-watchdog".into()).spawn(move || watchdog(watch, timeout));
+            let spawned = std::thread::Builder::new().name("mpi-watchdog".into()).spawn(move || watchdog(watch, first_rank, timeout));
             if let Err(e) = spawned {
                 // The MPI thread's own silence checks remain; only a call into MPI that never
                 // returns goes unwatched.
@@ -184,6 +187,7 @@ impl Cluster {
             finished: Cell::new(false),
             stats: Cell::new(MasterStats::default()),
             setup_sent: Cell::new(false),
+            first_rank,
             _universe: universe,
         }
     }
@@ -196,6 +200,11 @@ impl Cluster {
     /// This process's rank (0 runs the optimiser).
     pub fn rank(&self) -> usize {
         self.world.rank() as usize
+    }
+
+    /// This process's rank in MPI's world (its [`Cluster::rank`] but in a group's cluster).
+    pub fn world_rank(&self) -> usize {
+        self.first_rank + self.rank()
     }
 
     /// The number of ranks.
@@ -345,9 +354,9 @@ impl Cluster {
                 active = true;
                 let (bytes, status) = probed.matched_receive_vec::<u8>();
                 match status.tag() {
-                    TASK => backlog.push_back(decode_task(&bytes).ok_or_else(|| malformed(0, "task"))?),
+                    TASK => backlog.push_back(decode_task(&bytes).ok_or_else(|| malformed(self.first_rank, "task"))?),
                     SHUTDOWN => return Ok(in_flight),
-                    tag => return Err(malformed(0, &format!("message of tag {tag}"))),
+                    tag => return Err(malformed(self.first_rank, &format!("message of tag {tag}"))),
                 }
             }
             // Rank 0 hands a rank at most one candidate per thread, so one is free.
@@ -397,7 +406,7 @@ impl Cluster {
             let waiting = {
                 let ranks = self.ranks.borrow();
                 if let Some((rank, why)) = ranks.iter().enumerate().skip(1).find_map(|(r, s)| s.failed.as_ref().map(|w| (r, w))) {
-                    return Err(OptimError::MpiRank { rank, message: why.clone() });
+                    return Err(OptimError::MpiRank { rank: self.first_rank + rank, message: why.clone() });
                 }
                 ranks.iter().skip(1).any(|s| s.ready.is_none())
             };
@@ -528,16 +537,16 @@ impl Cluster {
                     READY => match decode_ready(&bytes) {
                         Some(Ok(ready)) => state.ready = Some(ready),
                         Some(Err(why)) => state.failed = Some(format!("cannot evaluate: {why}")),
-                        None => return Err(malformed(rank, "ready message")),
+                        None => return Err(malformed(self.first_rank + rank, "ready message")),
                     },
                     RESULT | PANIC => state.in_flight = state.in_flight.saturating_sub(1),
                     ALIVE => {}
                     BYE => state.said_bye = true,
-                    _ => return Err(malformed(rank, &format!("message of tag {tag}"))),
+                    _ => return Err(malformed(self.first_rank + rank, &format!("message of tag {tag}"))),
                 }
             }
             if tag == RESULT || tag == PANIC {
-                let reply = decode_reply(tag, &bytes).ok_or_else(|| malformed(rank, "evaluation"))?;
+                let reply = decode_reply(tag, &bytes).ok_or_else(|| malformed(self.first_rank + rank, "evaluation"))?;
                 if let (Some(batch), Some(collector), Some(schedule), Some(busy)) =
                     (batch, collector.as_deref_mut(), schedule.as_deref_mut(), busy.as_deref_mut())
                 {
@@ -573,7 +582,7 @@ impl Cluster {
                 );
                 state.failed = Some(message.clone());
                 self.watch.set(rank, None);
-                return Err(OptimError::MpiRank { rank, message: message.trim_start().to_string() });
+                return Err(OptimError::MpiRank { rank: self.first_rank + rank, message: message.trim_start().to_string() });
             }
         }
         Ok(())
@@ -606,7 +615,7 @@ impl Cluster {
                 return match lost {
                     None => Ok(()),
                     Some(rank) => Err(OptimError::MpiRank {
-                        rank,
+                        rank: self.first_rank + rank,
                         message: self.ranks.borrow()[rank].failed.clone().unwrap_or_else(|| "lost".into()),
                     }),
                 };
@@ -761,7 +770,7 @@ impl Cluster {
             };
             let served = self.job_loop(&|job| {
                 announce(job as u64);
-                lead(job, &Cluster::over(group.duplicate(), self.timeout, None))
+                lead(job, &Cluster::over(group.duplicate(), rank, self.timeout, None))
             });
             announce(u64::MAX);
             return served;
@@ -779,7 +788,7 @@ impl Cluster {
             let job = bytes.first_chunk::<8>().map(|b| u64::from_le_bytes(*b));
             match (status.tag(), job) {
                 (JOB, Some(u64::MAX)) => return Ok(()),
-                (JOB, Some(_)) => member(&Cluster::over(group.duplicate(), self.timeout, None)),
+                (JOB, Some(_)) => member(&Cluster::over(group.duplicate(), rank - group.rank() as usize, self.timeout, None)),
                 _ => return Err(malformed(rank - group.rank() as usize, "job announcement")),
             }
         }
@@ -985,7 +994,7 @@ impl Watch {
 
 /// Rank 0's watchdog: once the armed MPI thread has been stuck for `timeout`, prints which rank
 /// has been silent longest and ends the process (without MPI: `mpirun` then ends the job).
-fn watchdog(watch: Arc<Watch>, timeout: Duration) {
+fn watchdog(watch: Arc<Watch>, first_rank: usize, timeout: Duration) {
     loop {
         std::thread::sleep(HEARTBEAT);
         // The cluster is gone (a group's cluster lasts one run).
@@ -1005,7 +1014,7 @@ fn watchdog(watch: Arc<Watch>, timeout: Duration) {
             .filter_map(|(rank, heard)| heard.map(|t| (rank, t.elapsed())))
             .max_by_key(|&(_, silent)| silent);
         let whom = match silent {
-            Some((rank, silent)) => format!("MPI rank {rank} sent nothing for {:.0} s", silent.as_secs_f64()),
+            Some((rank, silent)) => format!("MPI rank {} sent nothing for {:.0} s", first_rank + rank, silent.as_secs_f64()),
             None => "a rank was given up".into(),
         };
         eprintln!(

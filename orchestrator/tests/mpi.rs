@@ -540,6 +540,40 @@ mod with_mpi {
         assert!(String::from_utf8_lossy(&again.stdout).contains("4 of 4 runs finished"));
     }
 
+    /// A group whose member cannot evaluate (the FMUs, given by a relative `fmu-dir`, are not
+    /// where world rank 2 runs) fails its run naming that rank as mpirun numbers it, runs no
+    /// further run, and the other group finishes the study.
+    #[test]
+    fn a_group_with_a_failing_rank_runs_no_more_and_the_other_group_finishes() {
+        let tmp = tempfile::tempdir().expect("tempdir");
+        let (here, elsewhere) = (tmp.path().join("here"), tmp.path().join("elsewhere"));
+        let text = "[base]\nfmu-dir = \"fmu\"\nparticles = 2\niterations = 2\nstop-time = 0.3\n\n[grid]\nseed = [1, 2, 3, 4]\n";
+        for dir in [&here, &elsewhere] {
+            fs::create_dir_all(dir).expect("mkdir");
+            fs::write(dir.join("study.toml"), text).expect("write");
+        }
+        std::os::unix::fs::symlink(common::fmu_dir(), here.join("fmu")).expect("symlink");
+        let out = tmp.path().join("out");
+        let out = out.to_str().expect("a UTF-8 path");
+        let args = ["study", "study.toml", "--threads", "1", "--mpi", "--ranks-per-run", "2", "--out-dir", out];
+        // MPMD: ranks 0, 1 and 3 where the FMUs are, rank 2 where they are not; groups 1-2 and 3.
+        let mut command = Command::new("mpirun");
+        command.args(["--oversubscribe", "--allow-run-as-root"]);
+        for (count, dir) in [(2, &here), (1, &elsewhere), (1, &here)] {
+            if count != 2 {
+                command.arg(":");
+            }
+            command.args(["-n", &count.to_string(), "-wdir"]).arg(dir).arg(EXE).args(args);
+        }
+        let child = command.stdin(Stdio::null()).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().expect("mpirun");
+        let output = wait_with_limit(child, Duration::from_secs(120), "the study with a failing group");
+        let (stdout, stderr) = (String::from_utf8_lossy(&output.stdout), String::from_utf8_lossy(&output.stderr));
+        assert!(!output.status.success(), "{stdout}\n{stderr}");
+        assert!(stderr.contains("MPI rank 2") && stderr.contains("no further run of this study goes to MPI ranks 1-2"), "{stderr}");
+        assert!(stderr.contains("1 of 4 runs failed") && stdout.contains("3 of 4 runs finished"), "{stdout}\n{stderr}");
+        assert!(!stderr.contains("panicked"), "{stderr}");
+    }
+
     /// `study --mpi` without a launcher is refused as `optimize --mpi` is, writing nothing.
     #[test]
     fn study_mpi_without_mpirun_says_how_to_start_it() {

@@ -86,7 +86,7 @@ pub(crate) fn serve(threads: usize, cluster: &Cluster) -> Result<RunEnd, Error> 
     };
     if let Err(e) = served {
         // This rank cannot go on and rank 0 may not know: end the job.
-        eprintln!("error: MPI rank {}: {e}", cluster.rank());
+        eprintln!("error: MPI rank {}: {e}", cluster.world_rank());
         cluster.abort(1);
     }
     Ok(RunEnd::Completed)
