@@ -684,14 +684,17 @@ impl Cluster {
     /// rank is told there is nothing left and rank 0's own job returned; after it, the other
     /// ranks have nothing more to do (rank 0 has no evaluation ranks to shut down).
     ///
-    /// Jobs are not watched for silence: a rank that dies ends the job through the launcher,
-    /// and the jobs' own files tell where they stand.
+    /// A rank that dies ends the MPI job through the launcher, and the jobs' own files tell
+    /// where they stand; a rank that falls silent (its job thread runs while its MPI thread
+    /// reports every [`HEARTBEAT`]) is given up after the cluster's timeout, its job failed,
+    /// and the call returns [`OptimError::MpiRank`] naming it once the others are done.
     pub fn share_jobs<F>(&self, jobs: usize, run: F, mut events: impl FnMut(JobEvent)) -> Result<()>
     where
         F: Fn(usize) -> JobEnd + Sync,
     {
         if self.rank() != 0 {
-            return self.job_loop(&run);
+            // The job on a thread of its own, so that this (MPI) thread can report meanwhile.
+            return self.job_loop(|job| self.run_reporting(&run, job));
         }
         let queue = Mutex::new(JobQueue { next: 0, jobs, stopped: false });
         let result = std::thread::scope(|scope| -> Result<()> {
@@ -717,7 +720,7 @@ impl Cluster {
                     }
                 })
                 .map_err(|e| OptimError::io("<thread mpi-job>", e))?;
-            self.job_server(&queue, self.size() - 1, Some(&local), &mut events)
+            self.job_server(&queue, self.size() - 1, Some(&local), true, &mut events)
         });
         // Every other rank was told there are no more jobs: nothing to shut down.
         self.finished.set(true);
@@ -756,7 +759,9 @@ impl Cluster {
         let group = self.world.split_by_color(color);
         let Some(group) = group else {
             let queue = Mutex::new(JobQueue { next: 0, jobs, stopped: false });
-            let result = self.job_server(&queue, (size - 1).div_ceil(group_size), None, &mut events);
+            // The leaders call MPI while they run (their group's evaluations) and so cannot
+            // report in between: not watched for silence (a member's silence ends its run).
+            let result = self.job_server(&queue, (size - 1).div_ceil(group_size), None, false, &mut events);
             self.finished.set(true);
             return result;
         };
@@ -768,9 +773,9 @@ impl Cluster {
                     group.process_at_rank(member).buffered_send_with_tag(&job.to_le_bytes()[..], JOB);
                 }
             };
-            let served = self.job_loop(&|job| {
+            let served = self.job_loop(|job| {
                 announce(job as u64);
-                lead(job, &Cluster::over(group.duplicate(), rank, self.timeout, None))
+                Ok(lead(job, &Cluster::over(group.duplicate(), rank, self.timeout, None)))
             });
             announce(u64::MAX);
             return served;
@@ -796,26 +801,44 @@ impl Cluster {
 
     /// Rank 0: answers the job requests of `open_ranks` ranks (and reports the events of its
     /// own job thread, `local`) until every one was told there is no job left and the local
-    /// thread has ended.
+    /// thread has ended. With `watch`, a rank running a job reports every [`HEARTBEAT`]; one
+    /// not heard from for the cluster's timeout is given up: its job ends
+    /// [`JobEnd::Failed`], the others go on, and the call returns [`OptimError::MpiRank`]
+    /// naming it once they are done (the caller must then [`Cluster::abort`]: a finalize
+    /// would wait for it).
     fn job_server(
         &self,
         queue: &Mutex<JobQueue>,
         mut open_ranks: usize,
         local: Option<&mpsc::Receiver<JobEvent>>,
+        watch: bool,
         events: &mut impl FnMut(JobEvent),
     ) -> Result<()> {
         let lock = || queue.lock().unwrap_or_else(PoisonError::into_inner);
         let mut local_done = local.is_none();
         let mut poll = POLL_MIN;
+        // Per rank: the job it runs and when it was last heard from.
+        let mut holding: Vec<Option<(usize, Instant)>> = vec![None; self.size()];
+        let mut lost: Vec<usize> = Vec::new();
         while open_ranks > 0 || !local_done {
             let mut active = false;
             while let Some(probed) = self.world.any_process().immediate_matched_probe() {
                 active = true;
                 let (bytes, status) = probed.matched_receive_vec::<u8>();
                 let rank = status.source_rank() as usize;
+                if lost.contains(&rank) {
+                    continue; // given up: whatever it sends now comes too late
+                }
+                if status.tag() == ALIVE {
+                    if let Some((_, heard)) = holding.get_mut(rank).and_then(Option::as_mut) {
+                        *heard = Instant::now();
+                    }
+                    continue;
+                }
                 if status.tag() != JOB_REQUEST {
                     return Err(malformed(rank, &format!("message of tag {} during the jobs", status.tag())));
                 }
+                holding[rank] = None;
                 let mut failed = false;
                 if let Some((job, end)) = decode_job_end(&bytes).ok_or_else(|| malformed(rank, "job request"))? {
                     if end == JobEnd::Stopped {
@@ -828,11 +851,24 @@ impl Cluster {
                 match claimed {
                     Some(job) => {
                         self.send(rank, JOB, &(job as u64).to_le_bytes());
+                        holding[rank] = Some((job, Instant::now()));
                         events(JobEvent::Started { job, rank });
                     }
                     None => {
                         self.send(rank, NO_JOB, &[]);
                         open_ranks -= 1;
+                    }
+                }
+            }
+            if watch {
+                for (rank, held) in holding.iter_mut().enumerate() {
+                    let Some((job, heard)) = *held else { continue };
+                    if heard.elapsed() > self.timeout {
+                        let why = format!("MPI rank {rank} sent nothing for {:.0} s while running it (stopped or lost)", self.timeout.as_secs_f64());
+                        *held = None;
+                        lost.push(rank);
+                        open_ranks -= 1;
+                        events(JobEvent::Ended { job, rank, end: JobEnd::Failed(why) });
                     }
                 }
             }
@@ -857,11 +893,17 @@ impl Cluster {
                 poll = (poll * 2).min(JOB_POLL_MAX);
             }
         }
-        Ok(())
+        match lost.first() {
+            None => Ok(()),
+            Some(&rank) => Err(OptimError::MpiRank {
+                rank,
+                message: format!("sent nothing for {:.0} s while running a job; that job is unfinished (start again to resume it)", self.timeout.as_secs_f64()),
+            }),
+        }
     }
 
     /// Ranks other than 0: asks rank 0 for job after job until it has none.
-    fn job_loop<F: Fn(usize) -> JobEnd>(&self, run: &F) -> Result<()> {
+    fn job_loop(&self, mut run: impl FnMut(usize) -> Result<JobEnd>) -> Result<()> {
         let root = self.world.process_at_rank(0);
         let mut ended: Option<(usize, JobEnd)> = None;
         loop {
@@ -877,12 +919,33 @@ impl Cluster {
             match status.tag() {
                 JOB => {
                     let job = bytes.first_chunk::<8>().map(|b| u64::from_le_bytes(*b) as usize).ok_or_else(|| malformed(0, "job"))?;
-                    ended = Some((job, run(job)));
+                    ended = Some((job, run(job)?));
                 }
                 NO_JOB => return Ok(()),
                 tag => return Err(malformed(0, &format!("message of tag {tag} during the jobs"))),
             }
         }
+    }
+}
+
+impl Cluster {
+    /// `run(job)` on a thread of its own, reporting to rank 0 every [`HEARTBEAT`] meanwhile.
+    fn run_reporting<F: Fn(usize) -> JobEnd + Sync>(&self, run: &F, job: usize) -> Result<JobEnd> {
+        std::thread::scope(|scope| {
+            let handle = std::thread::Builder::new()
+                .name("mpi-job".into())
+                .spawn_scoped(scope, move || run(job))
+                .map_err(|e| OptimError::io("<thread mpi-job>", e))?;
+            let mut last = Instant::now();
+            while !handle.is_finished() {
+                std::thread::sleep(JOB_POLL_MAX);
+                if last.elapsed() >= HEARTBEAT {
+                    self.send(0, ALIVE, &[]);
+                    last = Instant::now();
+                }
+            }
+            Ok(handle.join().unwrap_or_else(|payload| JobEnd::Failed(format!("the job panicked: {}", panic_message(&*payload)))))
+        })
     }
 }
 

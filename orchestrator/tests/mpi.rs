@@ -540,6 +540,39 @@ mod with_mpi {
         assert!(String::from_utf8_lossy(&again.stdout).contains("4 of 4 runs finished"));
     }
 
+    /// A rank that stops answering in the middle of a study's run (SIGSTOP) is given up after
+    /// `--mpi-timeout`: its run stays unfinished, rank 0 finishes the others, the job ends with
+    /// an error naming the rank; started again, the study ends as the plain one.
+    #[test]
+    fn a_silent_rank_in_a_study_is_given_up_and_the_restart_completes_it() {
+        let tmp = tempfile::tempdir().expect("tempdir");
+        fs::write(tmp.path().join("study.toml"), STUDY).expect("write");
+        check(&study(tmp.path(), "plain", None).output().expect("study"), "plain study");
+        let mut command = study(tmp.path(), "silent", Some(2));
+        command.args(["--mpi-timeout", "3"]).stdout(Stdio::piped()).stderr(Stdio::piped());
+        let child = command.spawn().expect("mpirun");
+        // Both ranks hold a run once two runs have started.
+        let deadline = Instant::now() + Duration::from_secs(60);
+        let started = || STUDY_RUNS.iter().filter(|r| tmp.path().join("silent/runs").join(r).join("config.json").is_file()).count();
+        while started() < 2 {
+            assert!(Instant::now() < deadline, "two runs never started");
+            std::thread::sleep(Duration::from_millis(5));
+        }
+        let silent = rank_pid(child.id(), 1);
+        signal(silent, "STOP");
+        let output = wait_with_limit(child, Duration::from_secs(120), "rank 1 stopped in a study");
+        let _ = Command::new("kill").args(["-KILL", &silent.to_string()]).stderr(Stdio::null()).status();
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert!(!output.status.success(), "{stderr}");
+        assert!(stderr.contains("MPI rank 1 sent nothing for 3 s while running it"), "{stderr}");
+        assert!(stderr.contains("start again to resume it") && !stderr.contains("panicked"), "{stderr}");
+        let table = fs::read_to_string(tmp.path().join("silent/study.csv")).expect("study.csv");
+        assert!(table.lines().filter(|l| l.contains(",finished,")).count() >= 6, "rank 0 finished the others: {table}");
+        let again = study(tmp.path(), "silent", None).output().expect("study again");
+        check(&again, "the study started again without MPI");
+        assert_same_study(tmp.path(), "plain", "silent");
+    }
+
     /// A group whose member cannot evaluate (the FMUs, given by a relative `fmu-dir`, are not
     /// where world rank 2 runs) fails its run naming that rank as mpirun numbers it, runs no
     /// further run, and the other group finishes the study.

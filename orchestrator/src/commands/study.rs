@@ -39,6 +39,12 @@ pub struct StudyArgs {
     /// runs left (docs/cluster.md).
     #[arg(long, default_value_t = 1, requires = "mpi")]
     pub ranks_per_run: usize,
+    /// With --mpi: how long (s) rank 0 waits for a word from a rank running a run (it reports
+    /// every second) before it gives the rank up: that run is left unfinished, the others go
+    /// on, and the study ends with an error naming the rank; a group's own ranks are watched as
+    /// in `optimize --mpi`.
+    #[arg(long, default_value_t = 60.0, requires = "mpi")]
+    pub mpi_timeout: f64,
 }
 
 /// Runs the study's runs in order, then writes `study.csv` and `study.png`.

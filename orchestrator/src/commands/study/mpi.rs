@@ -24,8 +24,11 @@ pub(super) fn run(_args: &StudyArgs, _study: Study) -> Result<RunEnd, Error> {
 /// `study --mpi` on this rank.
 #[cfg(feature = "mpi")]
 pub(super) fn run(args: &StudyArgs, study: Study) -> Result<RunEnd, Error> {
-    use optim::mpi::{Cluster, JobEnd, JobEvent, DEFAULT_TIMEOUT};
-    let cluster = Cluster::init(DEFAULT_TIMEOUT).map_err(|e| Error::Usage(format!("--mpi: {e}")))?;
+    use optim::mpi::{Cluster, JobEnd, JobEvent};
+    if !(args.mpi_timeout.is_finite() && args.mpi_timeout > 0.0) {
+        return Err(Error::Usage(format!("--mpi-timeout {}: expected a positive number of seconds", args.mpi_timeout)));
+    }
+    let cluster = Cluster::init(std::time::Duration::from_secs_f64(args.mpi_timeout)).map_err(|e| Error::Usage(format!("--mpi: {e}")))?;
     let total = study.runs.len();
     // Rank 0 prepares the directory; then the runs still to do are every rank's jobs.
     let todo: Vec<usize> = if cluster.rank() == 0 {
@@ -127,6 +130,8 @@ pub(super) fn run(args: &StudyArgs, study: Study) -> Result<RunEnd, Error> {
         }
     });
     if let Err(e) = shared {
+        // The table is current (rewritten after every run); the plot too, before the job ends.
+        let _ = summary::rows(&study, &failures).and_then(|rows| summary::plot(&study, &rows));
         eprintln!("error: study: {e}");
         cluster.abort(1);
     }
