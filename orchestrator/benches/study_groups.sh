@@ -9,30 +9,22 @@
 # Usage: orchestrator/benches/study_groups.sh [orchestrator binary] [work directory] [repeats]
 set -eu
 exe=$(realpath "${1:-target/release/orchestrator}")
+. "$(dirname "$(realpath "$0")")/timed.sh"
 work=${2:-$(mktemp -d)}
 repeats=${3:-3}
 mkdir -p "$work"
 cd "$work"
 cat > study.toml <<'TOML'
 [base]
-particles = 16
-iterations = 60
+particles = 60
+iterations = 15
 in-process = true
-stop-time = 3
+stop-time = 10
 
 [grid]
 seed = [1, 2, 3]
 TOML
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-timed() {
-    name=$1
-    shift
-    rm -rf "$name"
-    start=$(date +%s.%N)
-    "$@" --out-dir "$name" > "$name.log" 2>&1
-    end=$(date +%s.%N)
-    printf '%-32s %6.2f s   load %s\n' "$name" "$(echo "$end - $start" | bc)" "$(cut -d' ' -f1-3 /proc/loadavg)"
-}
 for i in $(seq "$repeats"); do
     timed whole-runs-2-ranks mpirun --oversubscribe -n 2 "$exe" study study.toml --threads 1 --mpi
     timed group-of-2-ranks mpirun --oversubscribe -n 3 "$exe" study study.toml --threads 1 --mpi --ranks-per-run 2

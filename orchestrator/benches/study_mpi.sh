@@ -8,6 +8,7 @@
 # Usage: orchestrator/benches/study_mpi.sh [orchestrator binary] [work directory]
 set -eu
 exe=$(realpath "${1:-target/release/orchestrator}")
+. "$(dirname "$(realpath "$0")")/timed.sh"
 work=${2:-$(mktemp -d)}
 mkdir -p "$work"
 cd "$work"
@@ -23,15 +24,6 @@ seed = [1, 2, 3, 4, 5, 6, 7, 8]
 "body.exo.thigh.mass" = [0, 2.5]
 TOML
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-timed() {
-    name=$1
-    shift
-    rm -rf "$name"
-    start=$(date +%s.%N)
-    "$@" --out-dir "$name" > "$name.log" 2>&1
-    end=$(date +%s.%N)
-    printf '%-28s %6.2f s   load %s\n' "$name" "$(echo "$end - $start" | bc)" "$(cut -d' ' -f1-3 /proc/loadavg)"
-}
 timed plain-threads-1 "$exe" study study.toml --threads 1
 timed plain-threads-2 "$exe" study study.toml --threads 2
 timed mpi-1-rank-x-2-threads-bound mpirun --oversubscribe -n 1 "$exe" study study.toml --threads 2 --mpi

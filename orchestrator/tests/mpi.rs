@@ -51,7 +51,7 @@ fn study_mpi_in_a_build_without_the_feature_says_what_to_build() {
 mod with_mpi {
     use super::*;
     use std::fs;
-    use std::path::Path;
+    use std::path::{Path, PathBuf};
     use std::process::{Child, Output, Stdio};
     use std::time::{Duration, Instant};
 
@@ -501,11 +501,9 @@ mod with_mpi {
         assert_same_study(tmp.path(), "plain", "cut");
     }
 
-    /// A rank whose run fails (here: the FMUs, given by a relative `fmu-dir`, are not where it
-    /// runs) runs no further run; the others take its share, the study names the failed run,
-    /// and a start without MPI completes it.
-    #[test]
-    fn a_rank_whose_run_fails_runs_no_more_and_the_others_finish_the_study() {
+    /// Two working directories with the same short study of 4 runs, whose `fmu-dir = "fmu"` is
+    /// there in `here` and not in `elsewhere`: a rank started in `elsewhere` cannot evaluate.
+    fn fmus_here_not_elsewhere() -> (tempfile::TempDir, PathBuf, PathBuf) {
         let tmp = tempfile::tempdir().expect("tempdir");
         let (here, elsewhere) = (tmp.path().join("here"), tmp.path().join("elsewhere"));
         let text = "[base]\nfmu-dir = \"fmu\"\nparticles = 2\niterations = 2\nstop-time = 0.3\n\n[grid]\nseed = [1, 2, 3, 4]\n";
@@ -514,6 +512,15 @@ mod with_mpi {
             fs::write(dir.join("study.toml"), text).expect("write");
         }
         std::os::unix::fs::symlink(common::fmu_dir(), here.join("fmu")).expect("symlink");
+        (tmp, here, elsewhere)
+    }
+
+    /// A rank whose run fails (here: the FMUs, given by a relative `fmu-dir`, are not where it
+    /// runs) runs no further run; the others take its share, the study names the failed run,
+    /// and a start without MPI completes it.
+    #[test]
+    fn a_rank_whose_run_fails_runs_no_more_and_the_others_finish_the_study() {
+        let (tmp, here, elsewhere) = fmus_here_not_elsewhere();
         let out = tmp.path().join("out");
         let out = out.to_str().expect("a UTF-8 path");
         let args = ["study", "study.toml", "--threads", "1", "--mpi", "--out-dir", out];
@@ -578,14 +585,7 @@ mod with_mpi {
     /// further run, and the other group finishes the study.
     #[test]
     fn a_group_with_a_failing_rank_runs_no_more_and_the_other_group_finishes() {
-        let tmp = tempfile::tempdir().expect("tempdir");
-        let (here, elsewhere) = (tmp.path().join("here"), tmp.path().join("elsewhere"));
-        let text = "[base]\nfmu-dir = \"fmu\"\nparticles = 2\niterations = 2\nstop-time = 0.3\n\n[grid]\nseed = [1, 2, 3, 4]\n";
-        for dir in [&here, &elsewhere] {
-            fs::create_dir_all(dir).expect("mkdir");
-            fs::write(dir.join("study.toml"), text).expect("write");
-        }
-        std::os::unix::fs::symlink(common::fmu_dir(), here.join("fmu")).expect("symlink");
+        let (tmp, here, elsewhere) = fmus_here_not_elsewhere();
         let out = tmp.path().join("out");
         let out = out.to_str().expect("a UTF-8 path");
         let args = ["study", "study.toml", "--threads", "1", "--mpi", "--ranks-per-run", "2", "--out-dir", out];
