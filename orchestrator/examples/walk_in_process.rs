@@ -32,7 +32,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     plots::impedance(&out_dir.join("walk_impedance.png"), "θref, k, b", recorder, None)?;
     let poses = plots::poses(recorder, 0.1)?;
     plots::stick_figures(&out_dir.join("walk_stick_figures.png"), "every 0.1 s", &poses, 0.0)?;
-    plots::animation_html(&out_dir.join("walk_animation.html"), "walking", &plots::poses(recorder, 0.02)?, 0.0)?;
+    let summary = simulation.walking.as_ref().map(orchestrator::viewer::outcome_summary).transpose()?;
+    orchestrator::viewer::write_recording(&out_dir.join("walk_viewer.html"), "walking (in process)", recorder, summary.as_ref())?;
     println!("wrote {}", out_dir.display());
     Ok(())
 }

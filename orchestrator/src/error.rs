@@ -253,6 +253,14 @@ pub enum Error {
     Subject { path: PathBuf, message: String },
     #[error("study {path}: {message}")]
     Study { path: PathBuf, message: String },
+    /// A recorded CSV read back (`orchestrator view`) is unusable; `line` is 1-based (the
+    /// header is line 1), `None` when the fault is the file as a whole.
+    #[error("walk CSV {path}{}: {message}", line.map(|l| format!(", line {l}")).unwrap_or_default())]
+    Csv {
+        path: PathBuf,
+        line: Option<u64>,
+        message: String,
+    },
     #[error("{0}")]
     Usage(String),
 }

@@ -37,6 +37,7 @@ pub mod ssp;
 pub mod study;
 pub mod subject;
 pub mod system;
+pub mod viewer;
 pub mod walking;
 
 pub use error::{Error, ImportError, SlaveError, SspError, SystemError};

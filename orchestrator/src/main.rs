@@ -11,7 +11,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-use orchestrator::commands::{bench, check, export_ssp, inspect, optimize, robustness, scenario, simulate, study, torque_speed};
+use orchestrator::commands::{bench, check, export_ssp, inspect, optimize, robustness, scenario, simulate, study, torque_speed, view};
 
 #[derive(Parser)]
 #[command(name = "orchestrator", version, about = "FMI 2.0 and FMI 3.0 co-simulation master for the exoskeleton gait FMUs")]
@@ -47,6 +47,9 @@ enum Command {
     /// Benchmark the optimiser: the full default run, its peak memory, and the speed-up
     /// from 1 thread to several (in process unless --fmi).
     BenchOptimize(bench::BenchArgs),
+    /// The gait viewer: one self-contained HTML page of a run (figure, forces, plots,
+    /// summary), or of two runs side by side, to open in a browser.
+    View(view::ViewArgs),
 }
 
 fn main() -> ExitCode {
@@ -70,6 +73,7 @@ fn main() -> ExitCode {
         Command::Study(args) => study::run(args).map(optimize::RunEnd::exit_code),
         Command::TorqueSpeed(args) => torque_speed::run(args).map(success),
         Command::BenchOptimize(args) => bench::run(args).map(success),
+        Command::View(args) => view::run(args).map(success),
     };
     match result {
         Ok(code) => code,

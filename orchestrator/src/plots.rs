@@ -1,9 +1,8 @@
-//! PNG plots (plotters) and a self-contained HTML animation of recorded runs: joint angles
-//! (report Figs 3-5), joint angles against Winter's normative gait, θref/k/b per joint
+//! PNG plots (plotters) of recorded runs (the interactive page is [`crate::viewer`]'s): joint
+//! angles (report Figs 3-5), joint angles against Winter's normative gait, θref/k/b per joint
 //! (Figs 9-10), stick-figure snapshots (Fig 8), fitness curves (Fig 7) and the filtered
 //! vertical ground force over the steady strides (`walk_grf.png`).
 
-use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use plotters::coord::Shift;
@@ -434,6 +433,17 @@ pub struct NormativeOverlay {
 }
 
 impl NormativeOverlay {
+    /// Winter's cycle aligned on the steady cycle's right heel strike, at its stride time; a
+    /// walk without a steady cycle, on its first right heel strike after 1 s (else t = 0) at
+    /// `fallback_period` (the CPG's period).
+    pub fn aligned(cycle: NormativeCycle, gait: &crate::gait::GaitSummary, recorder: &Recorder, fallback_period: f64) -> Self {
+        let (period, heel_strike) = match gait.cycle.as_ref() {
+            Some(c) => (c.duration_s, c.start_s),
+            None => (fallback_period, first_heel_strike(recorder, 1.0, 50.0).unwrap_or(0.0)),
+        };
+        NormativeOverlay { cycle, period, heel_strike }
+    }
+
     /// The normative angle of joint type `joint` (0 hip, 1 knee, 2 ankle) at `times`.
     pub fn curve(&self, joint: usize, times: &[f64]) -> Vec<f64> {
         times
@@ -468,6 +478,26 @@ pub struct Pose {
 /// Poses at every `interval` seconds, by forward kinematics of `fmu-body`'s core (default
 /// segment lengths) from the recorded pelvis position, back angle and joint angles.
 pub fn poses(recorder: &Recorder, interval: f64) -> Result<Vec<Pose>, Error> {
+    poses_at(recorder, &sample_indices(&recorder.times(), interval))
+}
+
+/// The rows of `times` at every `interval` seconds from the first (the first row at or after
+/// each multiple, within rounding).
+pub fn sample_indices(times: &[f64], interval: f64) -> Vec<usize> {
+    let mut indices = Vec::new();
+    let mut next = times.first().copied().unwrap_or(0.0);
+    for (i, &t) in times.iter().enumerate() {
+        if t + 1e-9 >= next {
+            indices.push(i);
+            next += interval;
+        }
+    }
+    indices
+}
+
+/// The poses of rows `rows` (see [`poses`]), up to the first row with a non-finite
+/// coordinate: a diverged run's figure ends there.
+pub fn poses_at(recorder: &Recorder, rows: &[usize]) -> Result<Vec<Pose>, Error> {
     let time = recorder.times();
     let mut columns = vec![series(recorder, "pelvis.x")?, series(recorder, "pelvis.y")?, series(recorder, "back.angle")?];
     for joint in JOINTS {
@@ -477,12 +507,8 @@ pub fn poses(recorder: &Recorder, interval: f64) -> Result<Vec<Pose>, Error> {
         .map_err(|e| Error::Usage(format!("default body parameters refused: {e}")))?;
     let trunk_length = 2.0 * model.params.segments.trunk.com_y;
     let mut poses = Vec::new();
-    let mut next = time.first().copied().unwrap_or(0.0);
-    for (i, &t) in time.iter().enumerate() {
-        if t + 1e-9 < next {
-            continue;
-        }
-        next += interval;
+    for &i in rows {
+        let t = time[i];
         let q: [f64; fmu_body::NQ] = std::array::from_fn(|k| columns[k][i]);
         if q.iter().any(|v| !v.is_finite()) {
             break;
@@ -579,61 +605,6 @@ pub fn stick_figures_over(path: &Path, title: &str, poses: &[Pose], floor: &[(f6
     }
     root.present().map_err(|e| to_error(e.to_string()))?;
     Ok(())
-}
-
-/// A self-contained HTML page (inline SVG + JavaScript, no network) that animates `poses`.
-pub fn animation_html(path: &Path, title: &str, poses: &[Pose], ground_height: f64) -> Result<(), Error> {
-    let mut frames = String::from("[");
-    for (i, pose) in poses.iter().enumerate() {
-        if i > 0 {
-            frames.push(',');
-        }
-        let mut segments = String::new();
-        for (k, (which, points)) in pose_segments(pose).into_iter().enumerate() {
-            if k > 0 {
-                segments.push(',');
-            }
-            let coordinates: Vec<String> = points.iter().map(|(x, y)| format!("[{x:.4},{y:.4}]")).collect();
-            let _ = write!(segments, "[{which},[{}]]", coordinates.join(","));
-        }
-        let _ = write!(frames, "{{\"t\":{:.4},\"s\":[{segments}]}}", pose.time);
-    }
-    frames.push(']');
-    let html = format!(
-        r##"<!DOCTYPE html>
-<html><head><meta charset="utf-8"><title>{title}</title>
-<style>body{{font-family:sans-serif;margin:1em}} svg{{border:1px solid #ccc;background:#fff}}</style></head>
-<body><h3>{title}</h3>
-<div><button id="play">pause</button> t = <span id="time">0</span> s</div>
-<svg id="view" width="900" height="420" viewBox="0 0 900 420"></svg>
-<script>
-const frames = {frames};
-const ground = {ground_height};
-const colors = ["#1f77b4", "#d62728", "#5a5a5a"];
-const svg = document.getElementById("view");
-const scale = 220, view = 900;
-let index = 0, playing = true;
-function draw() {{
-  const f = frames[index];
-  const hip = f.s[0][1][0];
-  const cx = hip[0];
-  const X = x => view / 2 + (x - cx) * scale, Y = y => 400 - (y - ground) * scale;
-  let out = `<line x1="0" y1="${{Y(ground)}}" x2="${{view}}" y2="${{Y(ground)}}" stroke="black"/>`;
-  for (let m = Math.ceil(cx - 2.5); m <= cx + 2.5; m += 0.5)
-    out += `<line x1="${{X(m)}}" y1="${{Y(ground)}}" x2="${{X(m)}}" y2="${{Y(ground) + 8}}" stroke="black"/>`;
-  for (const [which, points] of f.s)
-    out += `<polyline fill="none" stroke-width="4" stroke="${{colors[which]}}" points="${{points.map(p => X(p[0]) + "," + Y(p[1])).join(" ")}}"/>`;
-  svg.innerHTML = out;
-  document.getElementById("time").textContent = f.t.toFixed(2);
-}}
-document.getElementById("play").onclick = () => {{ playing = !playing; document.getElementById("play").textContent = playing ? "pause" : "play"; }};
-const interval = frames.length > 1 ? (frames[1].t - frames[0].t) * 1000 : 100;
-setInterval(() => {{ if (playing && frames.length) {{ draw(); index = (index + 1) % frames.length; }} }}, interval);
-if (frames.length) draw();
-</script></body></html>
-"##
-    );
-    std::fs::write(path, html).map_err(|e| Error::io(format!("writing {}", path.display()), e))
 }
 
 /// `dir/name`, for the plot file names.

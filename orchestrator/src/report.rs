@@ -1,7 +1,7 @@
 //! What a finished optimisation leaves for people to read: `fitness.png` over the iterations,
 //! and the replay of the best gait under `best/` (parameters, trajectory, plots with the
-//! filtered ground force `walk_grf.png`, animation, and `summary.json` with the run's metrics,
-//! gait analysis and re-runs at h/2 and h/4).
+//! filtered ground force `walk_grf.png`, `summary.json` with the run's metrics, gait analysis
+//! and re-runs at h/2 and h/4, and the gait viewer page `walk_viewer.html`).
 
 use crate::commands::print_gait;
 use crate::error::Error;
@@ -144,28 +144,19 @@ pub fn best_gait(
     );
     let gait = crate::gait::analyse(&recorder, normative, &crate::gait::GaitOptions::default())?;
     print_gait(&gait);
-    // The overlay is aligned on the steady cycle's heel strike, at its stride time; without a
-    // steady cycle, at the CPG's period (its optimised frequency, else the controller's 1 Hz).
+    // Winter's cycle is aligned on the steady cycle's heel strike, at its stride time; without
+    // a steady cycle, at the CPG's period (its optimised frequency, else the controller's 1 Hz).
     let frequency = objective
         .parameter_names()
         .iter()
         .position(|name| name == crate::walking::objective::FREQUENCY_PARAMETER)
         .and_then(|i| position.get(i).copied())
         .unwrap_or(1.0);
-    let (period, heel_strike) = match gait.cycle.as_ref() {
-        Some(c) => (c.duration_s, c.start_s),
-        None => (1.0 / frequency, crate::plots::first_heel_strike(&recorder, 1.0, 50.0).unwrap_or(0.0)),
-    };
-    let overlay = crate::plots::NormativeOverlay {
-        cycle: normative.clone(),
-        period,
-        heel_strike,
-    };
+    let overlay = crate::plots::NormativeOverlay::aligned(normative.clone(), &gait, &recorder, 1.0 / frequency);
     crate::plots::joint_angles(&dir.join("walk_joint_angles.png"), "best gait", &recorder, Some(&overlay))?;
     crate::plots::impedance(&dir.join("walk_impedance.png"), "best gait: θref, k, b", &recorder, None)?;
     let poses = crate::plots::poses(&recorder, 0.1)?;
     crate::plots::stick_figures(&dir.join("walk_stick_figures.png"), "best gait, every 0.1 s", &poses, 0.0)?;
-    crate::plots::animation_html(&dir.join("walk_animation.html"), "best gait", &crate::plots::poses(&recorder, 0.02)?, 0.0)?;
     let forces = crate::gait::filtered_forces(&recorder)?;
     crate::plots::ground_force(&dir.join("walk_grf.png"), "best gait: vertical ground force per foot, filtered", &forces, &gait.ground_force)?;
     crate::plots::torque_speed(&dir.join("walk_torque_speed.png"), TORQUE_SPEED_TITLE, &recorder, &gait.torque_speed)?;
@@ -197,6 +188,8 @@ pub fn best_gait(
     let path = dir.join("summary.json");
     let text = serde_json::to_string_pretty(&summary).map_err(|e| Error::Optimize(e.to_string()))?;
     std::fs::write(&path, text).map_err(|e| Error::io(format!("writing {}", path.display()), e))?;
+    let value = serde_json::to_value(&summary).map_err(|e| Error::Optimize(e.to_string()))?;
+    crate::viewer::write_run(&dir.join("walk_viewer.html"), "best gait", &recorder, &summary.gait, &overlay, Some(&value))?;
     println!("wrote {}", dir.display());
     Ok(summary)
 }

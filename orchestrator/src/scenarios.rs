@@ -5,10 +5,10 @@
 //!   truth, also written to notes/body-scenarios.md), 10 s; plot: joint angles (Figs 3-5).
 //! * `walk`: the default walking system, optionally with controller parameters; plots:
 //!   joint angles with Winter's normative curves, θref/k/b per joint (whole run and first
-//!   2 s, Figs 9-10), stick figures every 0.1 s (Fig 8), an HTML animation, the filtered
-//!   vertical ground force per foot over the steady strides (`walk_grf.png`), and
-//!   `walk_summary.json`: the run's metrics, the gait analysis (`gait`) and re-runs at half
-//!   and a quarter of the communication step.
+//!   2 s, Figs 9-10), stick figures every 0.1 s (Fig 8), the filtered vertical ground force
+//!   per foot over the steady strides (`walk_grf.png`), `walk_summary.json` (the run's
+//!   metrics, the gait analysis (`gait`) and re-runs at half and a quarter of the
+//!   communication step) and the gait viewer page `walk_viewer.html` ([`crate::viewer`]).
 
 use std::path::{Path, PathBuf};
 
@@ -177,16 +177,11 @@ pub fn run(kind: ScenarioKind, options: &ScenarioOptions) -> Result<ScenarioRepo
     let mut walk = None;
     match kind {
         ScenarioKind::Walk => {
-            let period = 1.0 / gait_frequency(&system);
-            let heel_strike = plots::first_heel_strike(recorder, 1.0, 50.0).unwrap_or_else(|| {
+            let gait = crate::gait::analyse(recorder, &options.normative, &crate::gait::GaitOptions::default())?;
+            if gait.cycle.is_none() && plots::first_heel_strike(recorder, 1.0, 50.0).is_none() {
                 warnings.push("no right heel strike found after 1 s: Winter's curves start at t = 0".into());
-                0.0
-            });
-            let overlay = plots::NormativeOverlay {
-                cycle: options.normative.clone(),
-                period,
-                heel_strike,
-            };
+            }
+            let overlay = plots::NormativeOverlay::aligned(options.normative.clone(), &gait, recorder, 1.0 / gait_frequency(&system));
             let path = options.out_dir.join("walk_joint_angles.png");
             plots::joint_angles(&path, &title, recorder, Some(&overlay))?;
             files.push(path);
@@ -201,11 +196,6 @@ pub fn run(kind: ScenarioKind, options: &ScenarioOptions) -> Result<ScenarioRepo
             let path = options.out_dir.join("walk_stick_figures.png");
             plots::stick_figures(&path, "snapshots every 0.1 s", &poses, ground)?;
             files.push(path);
-            let path = options.out_dir.join("walk_animation.html");
-            let frames = plots::poses(recorder, 0.02)?;
-            plots::animation_html(&path, &title, &frames, ground)?;
-            files.push(path);
-            let gait = crate::gait::analyse(recorder, &options.normative, &crate::gait::GaitOptions::default())?;
             let forces = crate::gait::filtered_forces(recorder)?;
             let path = options.out_dir.join("walk_grf.png");
             plots::ground_force(&path, "vertical ground force per foot, filtered", &forces, &gait.ground_force)?;
@@ -213,14 +203,22 @@ pub fn run(kind: ScenarioKind, options: &ScenarioOptions) -> Result<ScenarioRepo
             let path = options.out_dir.join("walk_torque_speed.png");
             plots::torque_speed(&path, crate::report::TORQUE_SPEED_TITLE, recorder, &gait.torque_speed)?;
             files.push(path);
-            if let Some(outcome) = &simulation.walking {
-                let summary = walk_summary(&system, outcome, gait)?;
-                let path = options.out_dir.join("walk_summary.json");
-                let text = serde_json::to_string_pretty(&summary).map_err(|e| Error::Usage(format!("walk summary: {e}")))?;
-                std::fs::write(&path, text).map_err(|e| Error::io(format!("writing {}", path.display()), e))?;
-                files.push(path);
-                walk = Some(summary);
-            }
+            let viewer_page = options.out_dir.join("walk_viewer.html");
+            let summary = match &simulation.walking {
+                Some(outcome) => {
+                    let summary = walk_summary(&system, outcome, gait.clone())?;
+                    let path = options.out_dir.join("walk_summary.json");
+                    let text = serde_json::to_string_pretty(&summary).map_err(|e| Error::Usage(format!("walk summary: {e}")))?;
+                    std::fs::write(&path, text).map_err(|e| Error::io(format!("writing {}", path.display()), e))?;
+                    files.push(path);
+                    let value = serde_json::to_value(&summary).map_err(|e| Error::Usage(format!("walk summary: {e}")))?;
+                    walk = Some(summary);
+                    Some(value)
+                }
+                None => None,
+            };
+            crate::viewer::write_run(&viewer_page, &title, recorder, &gait, &overlay, summary.as_ref())?;
+            files.push(viewer_page);
         }
         _ => {
             let path = options.out_dir.join(format!("{name}_joint_angles.png"));
@@ -327,8 +325,7 @@ mod tests {
         let poses = plots::poses(recorder, 0.1).expect("poses");
         assert_eq!(poses.len(), 13);
         plots::stick_figures(&out("sticks.png"), "sticks", &poses, 0.0).expect("sticks");
-        plots::animation_html(&out("anim.html"), "anim", &poses, 0.0).expect("html");
-        for name in ["angles.png", "impedance.png", "sticks.png", "anim.html"] {
+        for name in ["angles.png", "impedance.png", "sticks.png"] {
             let size = std::fs::metadata(out(name)).map(|m| m.len()).unwrap_or(0);
             assert!(size > 1000, "{name}: {size} bytes");
         }

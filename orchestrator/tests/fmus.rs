@@ -231,7 +231,8 @@ fn walk_scenario_writes_all_plots() {
         "walk_impedance.png",
         "walk_impedance_start.png",
         "walk_stick_figures.png",
-        "walk_animation.html",
+        "walk_viewer.html",
+        "walk_summary.json",
     ] {
         assert!(dir.path().join(file).is_file(), "{file} missing");
     }

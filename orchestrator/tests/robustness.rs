@@ -46,6 +46,9 @@ fn a_short_scan_through_the_fmus_matches_the_cores_and_scores_a_fall() {
         for file in ["robustness.json", "survival_map.png", "case_push-forward_150_at_25.csv", "case_push-forward_150_at_25_stick_figures.png"] {
             assert!(out.join(file).is_file(), "{file} missing in {}", out.display());
         }
+        // The viewer page draws the push (1500 N forward for 0.1 s), which the CSV does not hold.
+        let page = std::fs::read_to_string(out.join("case_push-forward_150_at_25_viewer.html")).expect("the viewer page");
+        assert!(page.contains("\"pushes\":[{\"from_s\":") && page.contains("\"force_n\":[1500.0,0.0]"), "no push in the page");
     }
     let (a, b) = (report(&fmi), report(&cores));
     assert_eq!(a["cases"], b["cases"], "the FMUs and the cores give the same runs");

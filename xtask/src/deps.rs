@@ -19,6 +19,9 @@ pub enum Group {
     Cross,
     /// What the cross-run test needs: Wine for the Windows binary, qemu-user for the aarch64 one.
     CrossRun,
+    /// Headless Chromium, for the test that opens the gait viewer's pages
+    /// (tests/python/test_viewer.py): `deps --tests`.
+    Viewer,
     /// OpenMPI, for the orchestrator's Cargo feature `mpi` (the `mpi` crate finds it through
     /// `mpicc`) and its tests (`mpirun`): `deps --mpi`.
     Mpi,
@@ -118,6 +121,12 @@ const REQUIREMENTS: &[Requirement] = &[
         what: "qemu-aarch64 (runs the aarch64 binary)",
         check: Check::Program("qemu-aarch64"),
         source: Source::Apt("qemu-user"),
+    },
+    Requirement {
+        group: Group::Viewer,
+        what: "chromium (opens the gait viewer's pages headless)",
+        check: Check::Program("chromium"),
+        source: Source::Apt("chromium"),
     },
     Requirement {
         group: Group::Mpi,
@@ -322,7 +331,7 @@ pub fn groups_for(args: &[String]) -> Result<Vec<Group>, String> {
     let mut groups = vec![Group::Orchestrator, Group::Cross];
     for arg in args {
         match arg.as_str() {
-            "--tests" => groups.push(Group::CrossRun),
+            "--tests" => groups.extend([Group::CrossRun, Group::Viewer]),
             "--mpi" => groups.push(Group::Mpi),
             "--host-only" => groups.retain(|g| *g != Group::Cross),
             other => return Err(format!("deps: unknown argument {other} (--tests, --mpi, --host-only)")),
@@ -340,6 +349,13 @@ mod tests {
         let groups = groups_for(&["--host-only".into(), "--mpi".into()]).expect("known arguments");
         assert_eq!(groups, vec![Group::Orchestrator, Group::Mpi]);
         assert!(!groups_for(&[]).expect("no arguments").contains(&Group::Mpi));
+    }
+
+    #[test]
+    fn the_tests_need_the_browser() {
+        let groups = groups_for(&["--tests".into()]).expect("known arguments");
+        assert!(groups.contains(&Group::Viewer) && groups.contains(&Group::CrossRun), "{groups:?}");
+        assert!(!groups_for(&[]).expect("no arguments").contains(&Group::Viewer));
     }
 
     #[test]

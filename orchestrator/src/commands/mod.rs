@@ -12,6 +12,7 @@ pub mod scenario;
 pub mod simulate;
 pub mod study;
 pub mod torque_speed;
+pub mod view;
 
 use crate::locate;
 use crate::system::ResolvedSystem;

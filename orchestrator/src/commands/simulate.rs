@@ -47,6 +47,10 @@ pub struct SimulateArgs {
     /// values) applied to the system's body [default: the body's own values].
     #[arg(long)]
     pub subject: Option<PathBuf>,
+    /// Also write the gait viewer page beside the CSV, <stem>_viewer.html (a walking system's
+    /// run; docs/viewer.md).
+    #[arg(long)]
+    pub html: bool,
 }
 
 /// Runs the system, writes its CSV and prints the run's summary (and the walking score).
@@ -90,6 +94,13 @@ pub fn run(args: SimulateArgs) -> Result<(), Error> {
             source: e,
         })?;
     print_summary(&simulation, &args.output);
+    if args.html {
+        // Written for a fall too: the page shows how it fell.
+        let page = viewer_path(&args.output);
+        let summary = simulation.walking.as_ref().map(crate::viewer::outcome_summary).transpose()?;
+        crate::viewer::write_recording(&page, &args.output.display().to_string(), &simulation.recorder, summary.as_ref())?;
+        println!("wrote {}", page.display());
+    }
     if let (None, None, None, Some(outcome)) = (&args.system, &args.params, &args.step, &simulation.walking) {
         hint_when_defaults_fall(outcome);
     }
@@ -97,6 +108,12 @@ pub fn run(args: SimulateArgs) -> Result<(), Error> {
         Some(error) => Err(error),
         None => Ok(()),
     }
+}
+
+/// `<dir>/<stem>_viewer.html` for the CSV `<dir>/<stem>.csv`.
+fn viewer_path(csv: &Path) -> PathBuf {
+    let stem = csv.file_stem().map_or_else(|| "simulation".into(), |s| s.to_string_lossy());
+    csv.with_file_name(format!("{stem}_viewer.html"))
 }
 
 /// Adds the controller parameters of the JSON file `path` to the system's controller.

@@ -65,6 +65,19 @@ impl Recorder {
         }
     }
 
+    /// A recording read back (e.g. from its CSV): `rows` row-major, time then `columns`,
+    /// each row `columns.len() + 1` values long. It observes nothing: it only answers
+    /// [`Recorder::series`] and the like.
+    pub fn from_rows(columns: Vec<String>, rows: Vec<f64>) -> Self {
+        assert_eq!(rows.len() % (columns.len() + 1), 0, "rows of {} values", columns.len() + 1);
+        Recorder {
+            buffer: Vec::new(),
+            groups: Vec::new(),
+            columns,
+            rows,
+        }
+    }
+
     /// Column names without `time`.
     pub fn columns(&self) -> &[String] {
         &self.columns

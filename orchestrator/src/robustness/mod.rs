@@ -304,8 +304,8 @@ impl RobustnessReport {
     }
 }
 
-/// Runs one disturbed case with a recorder and writes its CSV, stick figures (on the terrain)
-/// and joint angles into `dir`.
+/// Runs one disturbed case with a recorder and writes its CSV, stick figures (on the terrain),
+/// joint angles and viewer page (terrain and push drawn) into `dir`.
 pub fn plot_case(settings: &ScanSettings, disturbance: &Disturbance, dir: &Path) -> Result<DisturbedOutcome, Error> {
     let roles = settings.system.walking.ok_or_else(|| Error::Usage("--plot-case needs a walking system".into()))?;
     DisturbanceTargets::new(&settings.system, roles.body, roles.controller)
@@ -325,6 +325,19 @@ pub fn plot_case(settings: &ScanSettings, disturbance: &Disturbance, dir: &Path)
     let poses = crate::plots::poses(&recorder, 0.1)?;
     let floor = floor_profile(disturbance, &poses);
     crate::plots::stick_figures_over(&dir.join(format!("{stem}_stick_figures.png")), &title, &poses, &floor)?;
+    // The viewer page, on the terrain and with the push: neither is in the recording (the
+    // terrain is the body's parameters, the push its inputs, which the system does not record).
+    let normative = crate::plots::NormativeCycle::winter2009()?;
+    let gait = crate::gait::analyse(&recorder, &normative, &crate::gait::GaitOptions::default())?;
+    let overlay = crate::plots::NormativeOverlay::aligned(normative, &gait, &recorder, crate::viewer::recorded_period(&recorder));
+    let summary = crate::viewer::outcome_summary(&outcome.outcome)?;
+    let mut run = crate::viewer::Run::new(&title, &recorder, &gait, &overlay, Some(&summary))?;
+    run.set_floor(&floor);
+    if let (Some(from_s), Some(force_n)) = (outcome.push_started, disturbance.push_force()) {
+        run.add_push(crate::viewer::Push { from_s, to_s: from_s + crate::walking::disturbance::PUSH_DURATION, force_n });
+    }
+    let page = crate::viewer::Page { title: title.clone(), runs: vec![run] };
+    crate::viewer::html::write(&dir.join(format!("{stem}_viewer.html")), &page)?;
     Ok(outcome)
 }
 
