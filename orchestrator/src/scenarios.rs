@@ -325,6 +325,9 @@ mod tests {
         let poses = plots::poses(recorder, 0.1).expect("poses");
         assert_eq!(poses.len(), 13);
         plots::stick_figures(&out("sticks.png"), "sticks", &poses, 0.0).expect("sticks");
+        // The viewer page, at 100 frames a second (its contents: viewer's tests).
+        crate::viewer::write_recording(&out("walk_viewer.html"), "walk", recorder, None).expect("viewer");
+        assert!(std::fs::metadata(out("walk_viewer.html")).map(|m| m.len()).unwrap_or(0) > 20_000);
         for name in ["angles.png", "impedance.png", "sticks.png"] {
             let size = std::fs::metadata(out(name)).map(|m| m.len()).unwrap_or(0);
             assert!(size > 1000, "{name}: {size} bytes");

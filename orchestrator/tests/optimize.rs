@@ -311,6 +311,9 @@ fn effort_at_a_speed_through_fmus_with_each_optimiser() {
         assert!(summary["metrics"]["body_mass"].as_f64().is_some_and(|m| (m - 75.0).abs() < 1e-9), "{summary}");
         assert!(run.join("best/walk_grf.png").is_file(), "{optimiser}: no walk_grf.png");
         assert!(run.join("best/walk_torque_speed.png").is_file(), "{optimiser}: no walk_torque_speed.png");
+        // The viewer page, with best/summary.json's outcome in its summary panel.
+        let page = std::fs::read_to_string(run.join("best/walk_viewer.html")).expect("best/walk_viewer.html");
+        assert!(page.contains("[\"active torque\",\"") && !page.contains("[\"fitness\",\"—\"]"), "{optimiser}: no outcome in the page's summary");
         assert_eq!(summary["gait"]["torque_speed"].as_array().map(Vec::len), Some(3), "{optimiser}: hip, knee, ankle envelopes");
     }
 }

@@ -346,3 +346,74 @@ pub fn write_recording(path: &std::path::Path, title: &str, recorder: &Recorder,
     let overlay = NormativeOverlay::aligned(normative, &gait, recorder, recorded_period(recorder));
     write_run(path, title, recorder, &gait, &overlay, summary)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::master::simulate::simulate_with;
+    use crate::system::{resolve, SystemDescription};
+    use crate::walking::monolithic;
+
+    /// An in-process walk of the default system (no FMUs needed).
+    fn walk(stop_time: f64) -> crate::master::simulate::Simulation {
+        let mut description = SystemDescription::default_walking(std::path::Path::new("unused"));
+        description.stop_time = stop_time;
+        let system = resolve(&description, monolithic::walking_interfaces()).expect("resolve");
+        simulate_with(&system, monolithic::walking_slaves()).expect("run")
+    }
+
+    #[test]
+    fn a_page_holds_the_run_decimated_with_its_summary() {
+        let simulation = walk(2.0);
+        let recorder = &simulation.recorder;
+        let summary = outcome_summary(simulation.walking.as_ref().expect("a walk")).expect("summary");
+        let dir = tempfile::tempdir().expect("tempdir");
+        let path = dir.path().join("walk_viewer.html");
+        write_recording(&path, "walk </script> & co", recorder, Some(&summary)).expect("page");
+        let html = std::fs::read_to_string(&path).expect("read");
+        // The label cannot end the data's <script> element, and the title is escaped.
+        assert!(html.contains("<title>walk &lt;/script&gt; &amp; co</title>"), "title");
+        let opening = "<script type=\"application/json\" id=\"data\">";
+        let start = html.find(opening).expect("data") + opening.len();
+        let end = start + html[start..].find("</script>").expect("end of data");
+        let page: Value = serde_json::from_str(&html[start..end]).expect("the data is JSON");
+        let run = &page["runs"][0];
+        assert_eq!(run["label"], "walk </script> & co");
+        // 2 s at 100 frames a second, from a 1 ms recording.
+        let frames = run["t"].as_array().expect("t").len();
+        assert_eq!(frames, 201);
+        assert_eq!(run["pose"].as_array().expect("pose").len(), frames);
+        assert_eq!(run["grf"].as_array().expect("grf").len(), frames);
+        for series in ["hip_l.angle", "knee_r.theta_ref", "ankle_l.stiffness", "hip_r.damping", "grf_l.bw", "winter.knee"] {
+            assert_eq!(run["series"][series].as_array().map(Vec::len), Some(frames), "{series}");
+        }
+        assert_eq!(run["summary"][0], serde_json::json!(["stop", simulation.walking.as_ref().expect("walk").stop.to_string()]));
+        // No push in the recording, a flat floor.
+        assert_eq!(run["pushes"], serde_json::json!([]));
+        assert!(run["floor"].as_array().expect("floor").iter().all(|p| p[1] == 0.0));
+        // The standing start: both feet carry the body, about one body weight between them.
+        let g = &run["grf"][0];
+        let total = g[1].as_f64().expect("left") + g[5].as_f64().expect("right");
+        assert!((0.5..1.5).contains(&total), "{g}");
+    }
+
+    #[test]
+    fn pushes_come_from_the_recorded_push_inputs() {
+        let columns = vec!["push.x".to_owned(), "push.y".to_owned()];
+        let rows = [(0.0, 0.0), (0.0, 0.0), (500.0, 0.0), (500.0, 0.0), (0.0, 0.0)]
+            .iter()
+            .enumerate()
+            .flat_map(|(i, &(x, y))| [i as f64 * 0.1, x, y])
+            .collect();
+        let recorder = Recorder::from_rows(columns, rows);
+        let pushes = recorded_pushes(&recorder, &recorder.times());
+        assert_eq!(pushes, [Push { from_s: 0.2, to_s: 0.3, force_n: [500.0, 0.0] }]);
+    }
+
+    #[test]
+    fn a_recording_without_the_walk_is_refused_by_name() {
+        let recorder = Recorder::from_rows(vec!["x".into()], vec![0.0, 1.0]);
+        let error = write_recording(std::path::Path::new("out.html"), "oscillator", &recorder, None).expect_err("refused");
+        assert!(error.to_string().contains("no column pelvis.x, pelvis.y"), "{error}");
+    }
+}

@@ -243,8 +243,10 @@
     });
 
     // A push while it acts: an arrow into the middle of the trunk.
+    let pushing = false;
     run.pushes.forEach(function (push) {
       if (state.t < push.from_s || state.t > push.to_s + frameStep) return;
+      pushing = true;
       const size = Math.hypot(push.force_n[0], push.force_n[1]) || 1;
       const tip = [(head[0] + hip[0]) / 2, (head[1] + hip[1]) / 2];
       const length = 0.6 * scale;
@@ -268,6 +270,20 @@
     ctx.fillStyle = "#777";
     ctx.fillText("1 body weight", c.w - bar - 12, 38);
     canvas.setAttribute("data-hip-x", centre.toFixed(3));
+    canvas.setAttribute("data-pushing", String(pushing));
+    // What the figure shows, for a test to compare two times by (paused only: it costs a
+    // read of the canvas).
+    if (!state.playing) canvas.setAttribute("data-digest", digest(canvas.toDataURL()));
+  }
+
+  // FNV-1a of a string, in hex.
+  function digest(text) {
+    let hash = 0x811c9dc5;
+    for (let n = 0; n < text.length; n++) {
+      hash ^= text.charCodeAt(n);
+      hash = Math.imul(hash, 0x01000193) >>> 0;
+    }
+    return hash.toString(16);
   }
 
   // ---- the plots ----------------------------------------------------------------------------
