@@ -14,9 +14,10 @@
 //! * [`gait`]: heel strikes, a steady gait cycle and its correlation with Winter's, the
 //!   ground force, and the drives' torque-speed envelopes ([`gait::torque_speed`]);
 //!   [`plots`] and [`scenarios`]: the figures and SPEC 5's validation runs; [`report`]: what
-//!   an optimisation leaves to read (`fitness.png`, the best gait's replay and summary).
+//!   an optimisation leaves to read (`fitness.png`, the best gait's replay and summary);
+//!   [`viewer`]: the gait viewer, one self-contained HTML page of a run or two.
 //! * [`commands`]: the CLI, one module per subcommand (`simulate`, `check`, `export-ssp`,
-//!   `inspect`, `scenario`, `optimize`, `robustness`, `torque-speed`, `bench-optimize`), each a
+//!   `inspect`, `scenario`, `optimize`, `robustness`, `torque-speed`, `bench-optimize`, `view`), each a
 //!   thin layer over these; [`subject`]: who walks, in which exoskeleton (`--subject`).
 
 // Errors carry the file, instance and variable they are about; they are returned once per

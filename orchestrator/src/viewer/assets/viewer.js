@@ -289,7 +289,8 @@
   // ---- the plots ----------------------------------------------------------------------------
 
   const plotBox = document.getElementById("plots");
-  const MARGIN = { left: 46, right: 10, top: 18, bottom: 20 };
+  // Two runs' readouts do not fit beside a panel's title: they go on a line of their own.
+  const MARGIN = { left: 46, right: 10, top: runs.length > 1 ? 30 : 18, bottom: 20 };
 
   function niceStep(span, count) {
     const raw = span / Math.max(1, count);
@@ -426,7 +427,7 @@
         readout.push((runs.length > 1 ? String.fromCharCode(65 + k) : "") + line.side.toUpperCase() + " " + v.toFixed(Math.abs(v) < 10 ? 2 : 1));
       });
     });
-    ctx.fillText(readout.length ? readout.join("  ") : "not recorded", c.w - MARGIN.right, 12);
+    ctx.fillText(readout.length ? readout.join("  ") : "not recorded", c.w - MARGIN.right, MARGIN.top - 6);
   }
 
   // Clicking or dragging on a plot sets the time under the pointer (and pauses).
@@ -466,7 +467,8 @@
       parts.push("<span>solid: " + escapeHtml(runs[0].label) + "</span>");
       parts.push("<span>dashed: " + escapeHtml(runs[1].label) + "</span>");
     }
-    document.getElementById("legend").innerHTML = parts.join("");
+    // Spaces between the items: the legend wraps there.
+    document.getElementById("legend").innerHTML = parts.join(" ");
   }
 
   function escapeHtml(text) {
@@ -569,13 +571,29 @@
     }
   });
 
-  // `#t=2.5` opens the page paused at that time (links, and the headless browser's test).
+  // `#t=2.5` opens the page paused at that time (links, and the headless browser's test);
+  // `&window=4` shows the plots 4 s around it, `&speed=0.5` plays at half speed.
   function readHash() {
-    const match = /(?:^|[#&])t=([0-9.eE+-]+)/.exec(window.location.hash);
-    if (match && Number.isFinite(Number(match[1]))) {
+    const value = function (name) {
+      const match = new RegExp("(?:^|[#&])" + name + "=([0-9.eE+-]+)").exec(window.location.hash);
+      return match && Number.isFinite(Number(match[1])) ? Number(match[1]) : null;
+    };
+    const t = value("t");
+    if (t !== null) {
       setPlaying(false);
-      setTime(Number(match[1]));
+      setTime(t);
     }
+    const span = value("window");
+    if (span !== null && windowSelect.querySelector("option[value='" + span + "']")) {
+      state.window = span;
+      windowSelect.value = String(span);
+    }
+    const speed = value("speed");
+    if (speed !== null && SPEEDS.indexOf(speed) >= 0) {
+      state.speed = speed;
+      speedSelect.value = String(speed);
+    }
+    state.dirty = true;
   }
   window.addEventListener("hashchange", readHash);
 
