@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Runs every test of the project on a fresh machine: installs what the tests need (through
 # `cargo xtask deps --tests`: libclang for the `fmi` crate's bindgen, the cross linkers and Rust
-# targets, wine64, qemu-user; then a Python venv with fmpy and fmu-manipulation-toolbox), builds
-# the FMUs for every platform, runs their Windows and aarch64 binaries against the Linux one bit
-# for bit, runs the Rust test suites (and, with OpenMPI, the MPI build's tests), checks the FMUs
+# targets, wine64, qemu-user, chromium for the gait viewer's test; then a Python venv with fmpy
+# and fmu-manipulation-toolbox), builds the FMUs for every platform, runs their Windows and
+# aarch64 binaries against the Linux one bit for bit, runs the Rust test suites (and, with OpenMPI, the MPI build's tests), checks the FMUs
 # with fmpy and fmutool, and runs the Python cross-checks. Exits non-zero when any check fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,8 +12,9 @@ root=$(pwd)
 step() { printf '\n=== %s ===\n' "$*"; }
 
 step "system packages (cargo xtask deps --tests)"
-# libclang, the cross linkers and Rust targets, wine64 and qemu-user: found, or installed with
-# apt-get / rustup when this user may, else one line naming the packages (xtask/src/deps.rs).
+# libclang, the cross linkers and Rust targets, wine64, qemu-user and chromium (headless, for
+# tests/python/test_viewer.py): found, or installed with apt-get / rustup when this user may,
+# else one line naming the packages (xtask/src/deps.rs).
 cargo xtask deps --tests
 
 step "python venv"

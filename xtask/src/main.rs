@@ -14,8 +14,9 @@
 //! * `cargo xtask check-model-descriptions` fails when `modelDescription/**.xml` differ from
 //!   what the code generates (used by the test script so the committed files cannot drift).
 //! * `cargo xtask deps [--tests] [--mpi] [--host-only]` finds or installs what the builds (and
-//!   with `--tests` the cross-run test, with `--mpi` OpenMPI for the orchestrator's feature
-//!   `mpi`) need; `fmu` and `optimize` call the same code first. See `deps.rs`.
+//!   with `--tests` the cross-run test and the viewer test's headless Chromium, with `--mpi`
+//!   OpenMPI for the orchestrator's feature `mpi`) need; `fmu` and `optimize` call the same
+//!   code first. See `deps.rs`.
 
 use std::collections::hash_map::{Entry, HashMap};
 use std::fs;

@@ -15,6 +15,7 @@ use serde::Serialize;
 use serde_json::Value;
 
 use crate::error::Error;
+use crate::gait::torque_speed::JOINT_TYPES;
 use crate::master::record::Recorder;
 use crate::plots::NormativeOverlay;
 use crate::walking::scoring::JOINTS;
@@ -24,8 +25,6 @@ use crate::walking::scoring::JOINTS;
 pub const FRAME_INTERVAL: f64 = 0.01;
 /// At most this many frames per run: a long run is shown coarser, so that a page stays small.
 pub const MAX_FRAMES: usize = 2000;
-/// Joint types, in the plots' column order.
-const JOINT_TYPES: [&str; 3] = ["hip", "knee", "ankle"];
 
 /// The columns a walk must have to be shown: the figure's coordinates (pelvis, back, joint
 /// angles) and what the gait analysis reads (forces, body mass, feet, torques, velocities).
@@ -43,6 +42,15 @@ pub fn required_columns() -> Vec<String> {
 /// The required columns that `recorder` lacks.
 pub fn missing_columns(recorder: &Recorder) -> Vec<String> {
     required_columns().into_iter().filter(|c| !recorder.columns().contains(c)).collect()
+}
+
+/// An error naming `what` and the columns it lacks, unless `recorder` has them all.
+fn require_walk(recorder: &Recorder, what: &str) -> Result<(), Error> {
+    let missing = missing_columns(recorder);
+    if missing.is_empty() {
+        return Ok(());
+    }
+    Err(Error::Usage(format!("{what}: the recording has no column {} (the viewer needs a walk of the walking system)", missing.join(", "))))
 }
 
 /// A push drawn as an arrow at the trunk while it acts.
@@ -95,10 +103,7 @@ impl Run {
     /// (or the same shape built in memory; `None`: the rows come from `gait` and the recording
     /// alone).
     pub fn new(label: &str, recorder: &Recorder, gait: &crate::gait::GaitSummary, overlay: &NormativeOverlay, summary: Option<&Value>) -> Result<Self, Error> {
-        let missing = missing_columns(recorder);
-        if !missing.is_empty() {
-            return Err(Error::Usage(format!("{label}: the recording has no column {} (the viewer needs a walk of the walking system)", missing.join(", "))));
-        }
+        require_walk(recorder, label)?;
         let times = recorder.times();
         let duration = times.last().copied().unwrap_or(0.0) - times.first().copied().unwrap_or(0.0);
         let interval = FRAME_INTERVAL.max(duration / MAX_FRAMES as f64);
@@ -337,10 +342,8 @@ pub fn outcome_summary(outcome: &crate::walking::WalkingOutcome) -> Result<Value
 /// [`write_run`] for a recording without its gait analysis at hand: analysed here against
 /// Winter's built-in cycle, aligned with the recorded CPG period as the fallback.
 pub fn write_recording(path: &std::path::Path, title: &str, recorder: &Recorder, summary: Option<&Value>) -> Result<(), Error> {
-    let missing = missing_columns(recorder);
-    if !missing.is_empty() {
-        return Err(Error::Usage(format!("{}: the recording has no column {} (the viewer needs a walk of the walking system)", path.display(), missing.join(", "))));
-    }
+    // Before the gait analysis, which would name only the first column missing.
+    require_walk(recorder, &path.display().to_string())?;
     let normative = crate::plots::NormativeCycle::winter2009()?;
     let gait = crate::gait::analyse(recorder, &normative, &crate::gait::GaitOptions::default())?;
     let overlay = NormativeOverlay::aligned(normative, &gait, recorder, recorded_period(recorder));
