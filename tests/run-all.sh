@@ -3,8 +3,9 @@
 # `cargo xtask deps --tests`: libclang for the `fmi` crate's bindgen, the cross linkers and Rust
 # targets, wine64, qemu-user, chromium for the gait viewer's test; then a Python venv with fmpy
 # and fmu-manipulation-toolbox), builds the FMUs for every platform, runs their Windows and
-# aarch64 binaries against the Linux one bit for bit, runs the Rust test suites (and, with OpenMPI, the MPI build's tests), checks the FMUs
-# with fmpy and fmutool, and runs the Python cross-checks. Exits non-zero when any check fails.
+# aarch64 binaries against the Linux one bit for bit, runs the Rust test suites (and, with
+# OpenMPI, the MPI build's tests), checks the FMUs with fmpy and fmutool, and runs the Python
+# cross-checks. Exits non-zero when any check fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
