@@ -161,3 +161,9 @@ def test_a_push_is_drawn_while_it_acts(pages):
     figure = lambda t: next(c for c in canvases(dom(page, pages["dir"], at=t)[0]) if c.get("id") == "figure-0")
     assert figure(during)["data-pushing"] == "true"
     assert figure(push["from_s"] - 1.0)["data-pushing"] == "false"
+
+
+def test_the_page_plays_when_opened_without_a_time(pages):
+    # Chromium's virtual time (a 3 s budget) runs the animation frames: the time moved on.
+    _, attributes = dom(pages["simulate"], pages["dir"])
+    assert 0.5 < float(attributes["data-t"]) < 10.0, attributes

@@ -94,7 +94,9 @@ pub fn run(args: SimulateArgs) -> Result<(), Error> {
             source: e,
         })?;
     print_summary(&simulation, &args.output);
-    if args.html {
+    if args.html && simulation.recorder.is_empty() {
+        eprintln!("note: no row was recorded, so no viewer page was written");
+    } else if args.html {
         // Written for a fall too: the page shows how it fell.
         let page = viewer_path(&args.output);
         let summary = simulation.walking.as_ref().map(crate::viewer::outcome_summary).transpose()?;

@@ -152,10 +152,11 @@ impl Run {
         for (j, joint) in JOINT_TYPES.iter().enumerate() {
             series.insert(format!("winter.{joint}"), degrees(overlay.curve(j, &frame_times)));
         }
-        let floor_height = 0.0;
+        // Flat at 0, the body's default `ground.height`, 2 m beyond the feet (the page draws a
+        // profile flat beyond its ends); a disturbed run sets its own ([`Run::set_floor`]).
         let xs = poses.iter().flat_map(|p| p.legs.iter().flatten().map(|q| q.0));
         let (lo, hi) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| (lo.min(x), hi.max(x)));
-        let floor = if lo.is_finite() { vec![point((lo - 2.0, floor_height)), point((hi + 2.0, floor_height))] } else { Vec::new() };
+        let floor = vec![point((lo - 2.0, 0.0)), point((hi + 2.0, 0.0))];
         let pushes = recorded_pushes(recorder, &times);
         Ok(Run {
             label: label.to_owned(),

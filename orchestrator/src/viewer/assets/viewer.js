@@ -55,7 +55,7 @@
   const tEnd = Math.max.apply(null, runs.map(function (r) { return last(r.t); }));
   const frameStep = Math.min.apply(null, runs.map(function (r) { return r.t.length > 1 ? r.t[1] - r.t[0] : 0.01; }));
 
-  const state = { t: tStart, playing: false, speed: 1, window: 0, dirty: true };
+  const state = { t: tStart, playing: false, speed: 1, window: 0, dirty: true, digest: false };
 
   // The frame before t and the fraction of the way to the next.
   function locate(run, t) {
@@ -271,9 +271,9 @@
     ctx.fillText("1 body weight", c.w - bar - 12, 38);
     canvas.setAttribute("data-hip-x", centre.toFixed(3));
     canvas.setAttribute("data-pushing", String(pushing));
-    // What the figure shows, for a test to compare two times by (paused only: it costs a
-    // read of the canvas).
-    if (!state.playing) canvas.setAttribute("data-digest", digest(canvas.toDataURL()));
+    // What the figure shows, for a test to compare two times by: only for a time the
+    // address gave (it costs a read of the canvas).
+    if (state.digest) canvas.setAttribute("data-digest", digest(canvas.toDataURL()));
   }
 
   // FNV-1a of a string, in hex.
@@ -582,6 +582,7 @@
     if (t !== null) {
       setPlaying(false);
       setTime(t);
+      state.digest = true;
     }
     const span = value("window");
     if (span !== null && windowSelect.querySelector("option[value='" + span + "']")) {
@@ -604,6 +605,7 @@
     document.getElementById("clock").textContent = "t = " + state.t.toFixed(2) + " s / " + tEnd.toFixed(2) + " s";
     html.setAttribute("data-t", state.t.toFixed(3));
     state.dirty = false;
+    state.digest = false;
   }
 
   let previous = null;
