@@ -164,6 +164,7 @@ def test_a_push_is_drawn_while_it_acts(pages):
 
 
 def test_the_page_plays_when_opened_without_a_time(pages):
-    # Chromium's virtual time (a 3 s budget) runs the animation frames: the time moved on.
+    # Chromium's virtual time (a 3 s budget) runs some animation frames (how many varies, 0.3
+    # to 4 s of play were seen): the time moved on from 0.
     _, attributes = dom(pages["simulate"], pages["dir"])
-    assert 0.5 < float(attributes["data-t"]) < 10.0, attributes
+    assert 0.0 < float(attributes["data-t"]) < 10.0, attributes

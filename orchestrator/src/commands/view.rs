@@ -41,9 +41,7 @@ pub fn run(args: ViewArgs) -> Result<(), Error> {
         let source = source::read(path)?;
         let label = args.label.get(k).cloned().unwrap_or_else(|| path.display().to_string());
         let recorder = &source.recorder;
-        let gait = crate::gait::analyse(recorder, &normative, &crate::gait::GaitOptions::default())?;
-        let overlay = crate::plots::NormativeOverlay::aligned(normative.clone(), &gait, recorder, viewer::recorded_period(recorder));
-        let run = Run::new(&label, recorder, &gait, &overlay, source.summary.as_ref())?;
+        let run = Run::analysed(&label, recorder, &normative, source.summary.as_ref())?;
         let summary = source.summary_path.map_or_else(|| "no summary: recomputed from the CSV".to_owned(), |p| format!("summary {}", p.display()));
         println!("{label}: {} ({} rows; {} frames shown), {summary}", source.csv.display(), recorder.len(), run.t.len());
         runs.push(run);

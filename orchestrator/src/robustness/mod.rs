@@ -327,11 +327,8 @@ pub fn plot_case(settings: &ScanSettings, disturbance: &Disturbance, dir: &Path)
     crate::plots::stick_figures_over(&dir.join(format!("{stem}_stick_figures.png")), &title, &poses, &floor)?;
     // The viewer page, on the terrain and with the push: neither is in the recording (the
     // terrain is the body's parameters, the push its inputs, which the system does not record).
-    let normative = crate::plots::NormativeCycle::winter2009()?;
-    let gait = crate::gait::analyse(&recorder, &normative, &crate::gait::GaitOptions::default())?;
-    let overlay = crate::plots::NormativeOverlay::aligned(normative, &gait, &recorder, crate::viewer::recorded_period(&recorder));
     let summary = crate::viewer::outcome_summary(&outcome.outcome)?;
-    let mut run = crate::viewer::Run::new(&title, &recorder, &gait, &overlay, Some(&summary))?;
+    let mut run = crate::viewer::Run::analysed(&title, &recorder, &crate::plots::NormativeCycle::winter2009()?, Some(&summary))?;
     run.set_floor(&floor);
     if let (Some(from_s), Some(force_n)) = (outcome.push_started, disturbance.push_force()) {
         run.add_push(crate::viewer::Push { from_s, to_s: from_s + crate::walking::disturbance::PUSH_DURATION, force_n });

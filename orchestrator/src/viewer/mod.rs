@@ -171,6 +171,16 @@ impl Run {
         })
     }
 
+    /// [`Run::new`] of a recording without its gait analysis at hand: analysed here against
+    /// `normative`, Winter's cycle aligned with the recorded CPG period as the fallback.
+    pub fn analysed(label: &str, recorder: &Recorder, normative: &crate::plots::NormativeCycle, summary: Option<&Value>) -> Result<Self, Error> {
+        // Before the gait analysis, which would name only the first column missing.
+        require_walk(recorder, label)?;
+        let gait = crate::gait::analyse(recorder, normative, &crate::gait::GaitOptions::default())?;
+        let overlay = NormativeOverlay::aligned(normative.clone(), &gait, recorder, recorded_period(recorder));
+        Run::new(label, recorder, &gait, &overlay, summary)
+    }
+
     /// A floor that is not flat (a disturbed run's terrain): (x, y) points in order of x.
     pub fn set_floor(&mut self, profile: &[(f64, f64)]) {
         self.floor = profile.iter().map(|&p| point(p)).collect();
@@ -307,7 +317,7 @@ pub fn write_run(path: &std::path::Path, title: &str, recorder: &Recorder, gait:
 
 /// The CPG's period (s) as recorded (`cpg.frequency_now`, its mean), else the controller's
 /// default 1 s: the fallback alignment of Winter's cycle for a walk without a steady cycle.
-pub fn recorded_period(recorder: &Recorder) -> f64 {
+fn recorded_period(recorder: &Recorder) -> f64 {
     let frequencies: Vec<f64> = recorder.series("cpg.frequency_now").unwrap_or_default().into_iter().filter(|f| f.is_finite() && *f > 0.0).collect();
     if frequencies.is_empty() {
         1.0
@@ -340,15 +350,11 @@ pub fn outcome_summary(outcome: &crate::walking::WalkingOutcome) -> Result<Value
     .map_err(|e| Error::Usage(format!("viewer summary: {e}")))
 }
 
-/// [`write_run`] for a recording without its gait analysis at hand: analysed here against
-/// Winter's built-in cycle, aligned with the recorded CPG period as the fallback.
+/// The page of a recording without its gait analysis at hand ([`Run::analysed`] against
+/// Winter's built-in cycle), written to `path`.
 pub fn write_recording(path: &std::path::Path, title: &str, recorder: &Recorder, summary: Option<&Value>) -> Result<(), Error> {
-    // Before the gait analysis, which would name only the first column missing.
-    require_walk(recorder, &path.display().to_string())?;
-    let normative = crate::plots::NormativeCycle::winter2009()?;
-    let gait = crate::gait::analyse(recorder, &normative, &crate::gait::GaitOptions::default())?;
-    let overlay = NormativeOverlay::aligned(normative, &gait, recorder, recorded_period(recorder));
-    write_run(path, title, recorder, &gait, &overlay, summary)
+    let run = Run::analysed(title, recorder, &crate::plots::NormativeCycle::winter2009()?, summary)?;
+    html::write(path, &Page { title: title.to_owned(), runs: vec![run] })
 }
 
 #[cfg(test)]
