@@ -1,5 +1,5 @@
 //! `orchestrator optimize`: a particle swarm or CMA-ES over the controller's parameters, its run
-//! directory, and the replay of the best gait (plots, animation, summary).
+//! directory, and the replay of the best gait (plots, the viewer page, summary).
 
 use std::path::PathBuf;
 
