@@ -4,8 +4,8 @@
 # targets, wine64, qemu-user, chromium for the gait viewer's test; then a Python venv with fmpy
 # and fmu-manipulation-toolbox), builds the FMUs for every platform, runs their Windows and
 # aarch64 binaries against the Linux one bit for bit, runs the Rust test suites (and, with
-# OpenMPI, the MPI build's tests), checks the FMUs with fmpy and fmutool, and runs the Python
-# cross-checks. Exits non-zero when any check fails.
+# OpenMPI, the MPI build's tests), lints the code (clippy, warnings fail), checks the FMUs with
+# fmpy and fmutool, and runs the Python cross-checks. Exits non-zero when any check fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -43,6 +43,11 @@ step "MPI: optimize --mpi on 1, 2 and 3 ranks (cargo test -p orchestrator --feat
 cargo xtask deps --host-only --mpi
 cargo build --release -p orchestrator --features mpi
 cargo test --release -p orchestrator --features mpi --test mpi
+
+step "lints (cargo clippy --workspace --all-targets, with MPI, -D warnings)"
+# The toolchain's clippy (rustup adds it where the toolchain came without); any warning fails.
+cargo clippy --version > /dev/null 2>&1 || rustup component add clippy
+cargo clippy --release --workspace --all-targets --features orchestrator/mpi -- -D warnings
 
 step "fmpy validate / fmutool -check (FMI 2.0 and 3.0)"
 for fmu in target/fmu/body.fmu target/fmu/controller.fmu target/fmu/fmi3/body.fmu target/fmu/fmi3/controller.fmu; do

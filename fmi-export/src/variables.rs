@@ -181,8 +181,11 @@ pub struct Variable<M> {
     /// Called by the layer right after it wrote a value to this variable (`fmi2Set*`,
     /// `fmi3Set*`, the native runner's set; not on a restored FMU state): lets a model note
     /// that a user gave the value, which a plain read of the field cannot tell from a default.
-    pub on_set: Option<Box<dyn Fn(&mut M) + Send + Sync>>,
+    pub on_set: Option<OnSet<M>>,
 }
+
+/// A variable's [`Variable::on_set`] hook.
+pub type OnSet<M> = Box<dyn Fn(&mut M) + Send + Sync>;
 
 impl<M> Variable<M> {
     fn with(name: impl Into<String>, causality: Causality, variability: Variability, accessor: Accessor<M>) -> Self {

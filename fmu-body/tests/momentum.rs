@@ -101,8 +101,8 @@ fn step_mean_covers_every_sub_step_of_a_long_step() {
     for step in [1e-3; 7].iter().chain(&[0.5e-3]) {
         short.step(*step).expect("step");
         let o = short.outputs();
-        for leg in 0..2 {
-            impulse[leg] += o.grf[leg][1] * step;
+        for (sum, force) in impulse.iter_mut().zip(&o.grf) {
+            *sum += force[1] * step;
         }
     }
     for leg in 0..2 {

@@ -720,7 +720,7 @@ impl Cluster {
                     }
                 })
                 .map_err(|e| OptimError::io("<thread mpi-job>", e))?;
-            self.job_server(&queue, self.size() - 1, Some(&local), true, &mut events)
+            self.job_server(queue, self.size() - 1, Some(&local), true, &mut events)
         });
         // Every other rank was told there are no more jobs: nothing to shut down.
         self.finished.set(true);
@@ -872,8 +872,7 @@ impl Cluster {
                     }
                 }
             }
-            loop {
-                let Some(local) = local else { break };
+            while let Some(local) = local {
                 match local.try_recv() {
                     Ok(event) => {
                         active = true;

@@ -761,7 +761,8 @@ fn build_table() -> Table {
         parameter(&mut t, name, unit, description, field);
     }
     // ---- the subject (#22), last so that no earlier value reference moves
-    let subject: [(&str, &str, &str, RealField, (f64, f64)); 2] = [
+    type Ranged = (&'static str, &'static str, &'static str, RealField, (f64, f64));
+    let subject: [Ranged; 2] = [
         ("subject.height", "m", "body height: every segment length, centre of mass, inertia and contact point not set explicitly follows Winter's proportions of it (1.40-2.10 m)", |m| &mut m.subject.height, HEIGHT_RANGE),
         ("subject.mass", "kg", "body mass: every segment mass and inertia not set explicitly follows Winter's proportions of it, the passive moments m·g·L (35-150 kg)", |m| &mut m.subject.mass, MASS_RANGE),
     ];

@@ -606,7 +606,7 @@ fn compare_optimizers(
     keep: bool,
 ) -> Result<(), Error> {
     let evaluations = args.cmaes.evaluations.unwrap_or(DEFAULT_EVALUATIONS);
-    if args.particles == 0 || evaluations % args.particles as u64 != 0 {
+    if args.particles == 0 || !evaluations.is_multiple_of(args.particles as u64) {
         return Err(Error::Usage(format!(
             "--evaluations {evaluations} is not a whole number of swarm iterations of --particles {}",
             args.particles

@@ -739,8 +739,8 @@ fn ground_force(forces: &FilteredForces, options: &GaitOptions) -> GroundForce {
     let double_support_fraction = mean(right.stances.iter().filter_map(|s| {
         let next = s.next_start_s?;
         let (mut both, mut samples) = (0usize, 0usize);
-        for i in 0..time.len() {
-            if time[i] >= s.start_s && time[i] < next {
+        for (i, &t) in time.iter().enumerate() {
+            if t >= s.start_s && t < next {
                 samples += 1;
                 both += usize::from(forces.feet_bw[0][i] >= threshold && forces.feet_bw[1][i] >= threshold);
             }
