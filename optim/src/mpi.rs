@@ -98,7 +98,8 @@ pub struct Cluster {
     /// The world rank of this cluster's rank 0 (a group's ranks are consecutive world ranks),
     /// so that messages name ranks as `mpirun` numbers them.
     first_rank: usize,
-    /// Rank 0 has handed out the objective's setup (or said it has none).
+    /// Rank 0 has handed out the objective's setup (or said it has none): a group's job that
+    /// did not is closed with none ([`Cluster::share_group_jobs`]).
     setup_sent: Cell<bool>,
     // Last: MPI_Finalize after everything else is dropped; `None` for a group's cluster
     // (a communicator within the world's, [`Cluster::share_group_jobs`]).
@@ -733,8 +734,10 @@ impl Cluster {
     /// leader, asks rank 0 for jobs and runs each as `lead(job, cluster)` with rank 0 of
     /// `cluster` (a fresh cluster of the group's ranks for every job) itself, while the
     /// group's other ranks run `member(cluster)` on the same cluster (e.g. `serve` what the
-    /// leader hands out). Both run on the calling thread (MPI is called from it alone). A
-    /// collective call; `events` name a job's leader as its rank. Needs 2 ranks at least.
+    /// leader hands out), which begins with [`Cluster::receive_setup`]: a `lead` that returns
+    /// without sending a setup is closed with none. Both run on the calling thread (MPI is
+    /// called from it alone). A collective call; `events` name a job's leader as its rank.
+    /// Needs 2 ranks at least.
     pub fn share_group_jobs<L, M>(
         &self,
         jobs: usize,
@@ -775,7 +778,14 @@ impl Cluster {
             };
             let served = self.job_loop(|job| {
                 announce(job as u64);
-                Ok(lead(job, &Cluster::over(group.duplicate(), rank, self.timeout, None)))
+                let cluster = Cluster::over(group.duplicate(), rank, self.timeout, None);
+                let end = lead(job, &cluster);
+                if !cluster.setup_sent.get() {
+                    // The members wait for a setup: a run that failed before it had one
+                    // (its arguments, its directory) sends none, and they end the job's turn.
+                    cluster.send_setup(None);
+                }
+                Ok(end)
             });
             announce(u64::MAX);
             return served;
@@ -988,13 +998,7 @@ impl Drop for Cluster {
     /// Rank 0 shuts the other ranks down before MPI is finalised; with a rank lost, the job is
     /// aborted instead (a finalize would wait for it forever).
     fn drop(&mut self) {
-        if self.rank() != 0 || self.finished.get() {
-            return;
-        }
-        if !self.setup_sent.get() {
-            // The other ranks wait for a setup (a group's run that failed before it had one).
-            self.send_setup(None);
-        } else if self.finish().is_err() {
+        if self.rank() == 0 && !self.finished.get() && self.finish().is_err() {
             self.abort(1);
         }
     }

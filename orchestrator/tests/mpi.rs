@@ -622,6 +622,16 @@ mod with_mpi {
         assert_eq!(output.status.code(), Some(1), "{stderr}");
         assert!(stderr.contains("mpirun -n N") && !stderr.contains("panicked"), "{stderr}");
         assert!(!dir.path().join("out").exists(), "no study directory for a refused study");
+        for (option, needle) in [("--ranks-per-run=0", "a run needs at least one rank"), ("--mpi-timeout=-1", "a positive number of seconds")] {
+            let output = Command::new(EXE)
+                .args(["study", "study.toml", "--mpi", option, "--out-dir", "out"])
+                .current_dir(dir.path())
+                .output()
+                .expect("run orchestrator");
+            let stderr = String::from_utf8_lossy(&output.stderr);
+            assert!(output.status.code() == Some(1) && stderr.contains(needle), "{option}: {stderr}");
+            assert!(!dir.path().join("out").exists(), "{option}: wrote something");
+        }
     }
 
     /// `--mpi` without a launcher is refused with what to run, before any run directory exists.

@@ -28,6 +28,9 @@ pub(super) fn run(args: &StudyArgs, study: Study) -> Result<RunEnd, Error> {
     if !(args.mpi_timeout.is_finite() && args.mpi_timeout > 0.0) {
         return Err(Error::Usage(format!("--mpi-timeout {}: expected a positive number of seconds", args.mpi_timeout)));
     }
+    if args.ranks_per_run == 0 {
+        return Err(Error::Usage("--ranks-per-run 0: a run needs at least one rank".into()));
+    }
     let cluster = Cluster::init(std::time::Duration::from_secs_f64(args.mpi_timeout)).map_err(|e| Error::Usage(format!("--mpi: {e}")))?;
     let total = study.runs.len();
     // Rank 0 prepares the directory; then the runs still to do are every rank's jobs.
